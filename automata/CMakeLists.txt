@@ -1,0 +1,14 @@
+trady_add_library(automata
+  SOURCES
+    src/builder.cpp
+    src/validation.cpp
+    src/hybrid_automaton.cpp
+    src/execution_context.cpp
+    src/graph_analysis.cpp
+    src/cvode_integrator.cpp
+    src/simulator.cpp
+    src/trace.cpp
+    src/trace_io.cpp
+  PUBLIC_DEPS trady::guards Eigen3::Eigen Boost::graph
+  PRIVATE_DEPS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+               SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json)

@@ -1,0 +1,7 @@
+trady_add_library(examples
+  SOURCES
+    src/bouncing_ball.cpp
+    src/thermostat.cpp
+    src/merging_bodies.cpp
+    src/registry.cpp
+  PUBLIC_DEPS trady::automata)

@@ -1,0 +1,21 @@
+#pragma once
+// The shipped examples by name, for the command line and the benchmarks.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/simulation_options.hpp"
+
+namespace trady::examples {
+
+/// "bouncing_ball", "thermostat", "merging_bodies".
+std::vector<std::string> example_names();
+/// The example with default parameters.
+/// @throws std::invalid_argument naming the unknown example and listing the known ones.
+HybridAutomaton make_example(std::string_view name);
+/// Its recommended simulation options.
+SimulationOptions example_options(std::string_view name);
+
+}  // namespace trady::examples

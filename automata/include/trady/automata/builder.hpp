@@ -1,0 +1,96 @@
+#pragma once
+// A builder that reads like the automaton's diagram:
+//
+//   AutomatonBuilder b("thermostat");
+//   b.location("off").states({"x"}).flow(...).invariant(...);
+//   b.location("on").states({"x"}).flow(...);
+//   b.edge("off", "on").on("heat").when(x_at_most_18);
+//   b.edge("on", "off").on("rest").when(x_at_least_22);
+//   b.initial("off", x0);
+//   HybridAutomaton h = b.build();
+
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "trady/automata/automaton_spec.hpp"
+#include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/validation.hpp"
+
+namespace trady {
+
+class AutomatonBuilder;
+
+/// Fluent setter for one location; obtained from AutomatonBuilder::location.
+class LocationBuilder {
+ public:
+  /// Names the state components; sets the dimension to their count.
+  LocationBuilder& states(std::vector<std::string> names);
+  /// Sets the dimension with default names x0, x1, …
+  LocationBuilder& dimension(int n);
+  LocationBuilder& flow(FlowFunction f);
+  /// Flow that does not read the discrete variables.
+  LocationBuilder& flow(std::function<void(double t, ConstStateRef x, StateRef xdot)> f);
+  LocationBuilder& invariant(Predicate p);
+  LocationBuilder& on_entry(std::string action);
+  LocationBuilder& terminal(bool is_terminal = true);
+
+ private:
+  friend class AutomatonBuilder;
+  explicit LocationBuilder(Location* location) : location_(location) {}
+  Location* location_;
+};
+
+/// Fluent setter for one edge; obtained from AutomatonBuilder::edge.
+class EdgeBuilder {
+ public:
+  /// The event label.
+  EdgeBuilder& on(std::string label);
+  EdgeBuilder& when(Predicate guard);
+  EdgeBuilder& reset(ResetFunction r);
+  /// Reset that does not touch the discrete variables.
+  EdgeBuilder& reset(std::function<StateVector(double t, ConstStateRef x)> r);
+  EdgeBuilder& priority(int p);
+  EdgeBuilder& urgent(bool is_urgent = true);
+  EdgeBuilder& action(std::string name);
+
+ private:
+  friend class AutomatonBuilder;
+  explicit EdgeBuilder(EdgeSpec* spec) : spec_(spec) {}
+  EdgeSpec* spec_;
+};
+
+/// Collects an AutomatonSpec; build() validates it.
+class AutomatonBuilder {
+ public:
+  explicit AutomatonBuilder(std::string name);
+
+  /// Declares a location (declaring a name twice is reported by build()).
+  LocationBuilder location(std::string name);
+  /// Declares an edge source → target (names are resolved by build()).
+  EdgeBuilder edge(std::string source, std::string target);
+  AutomatonBuilder& initial(std::string location, StateVector x0);
+  AutomatonBuilder& discrete(std::vector<std::string> names, StateVector initial_values);
+  AutomatonBuilder& every(std::string name, double period_s, TimeEventAction action, double phase_s = 0.0);
+
+  /// The description collected so far.
+  [[nodiscard]] AutomatonSpec spec() const;
+  /// Problems build() would report.
+  [[nodiscard]] std::vector<ValidationProblem> problems() const;
+  /// @throws InvalidAutomaton listing every problem.
+  [[nodiscard]] HybridAutomaton build() const;
+
+ private:
+  // Deques keep element addresses stable for the fluent sub-builders.
+  std::string name_;
+  std::deque<Location> locations_;
+  std::deque<EdgeSpec> edges_;
+  std::optional<std::string> initial_location_;
+  StateVector initial_state_;
+  std::vector<std::string> discrete_names_;
+  StateVector initial_discrete_;
+  std::vector<TimeEvent> time_events_;
+};
+
+}  // namespace trady

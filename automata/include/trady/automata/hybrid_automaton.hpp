@@ -1,0 +1,70 @@
+#pragma once
+// The immutable hybrid automaton H = (Loc, X, Flow, Inv, Edge, Guard, Reset, Init).
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include "trady/automata/automaton_spec.hpp"
+#include "trady/automata/edge.hpp"
+#include "trady/automata/location.hpp"
+#include "trady/automata/time_event.hpp"
+
+namespace trady {
+
+/// The discrete structure: vertices are locations, edges are transitions (parallel edges and
+/// self-loops allowed).
+using AutomatonGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, Location, Edge>;
+
+/// A validated hybrid automaton. It never changes after construction; runs keep their mutable data
+/// in an ExecutionContext, so one automaton can drive many runs at once.
+class HybridAutomaton {
+ public:
+  /// Validates `spec` and builds the automaton.
+  /// @throws InvalidAutomaton listing every problem.
+  static HybridAutomaton from_spec(AutomatonSpec spec);
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const AutomatonGraph& graph() const { return graph_; }
+
+  [[nodiscard]] std::size_t location_count() const { return boost::num_vertices(graph_); }
+  [[nodiscard]] const Location& location(LocationId id) const { return graph_[id]; }
+  /// @throws std::out_of_range naming the unknown location and listing the known ones.
+  [[nodiscard]] LocationId location_id(std::string_view name) const;
+  [[nodiscard]] std::optional<LocationId> find_location(std::string_view name) const;
+
+  [[nodiscard]] std::size_t edge_count() const { return edges_.size(); }
+  [[nodiscard]] const Edge& edge(EdgeId id) const { return graph_[edges_.at(id)]; }
+  [[nodiscard]] LocationId source(EdgeId id) const { return boost::source(edges_.at(id), graph_); }
+  [[nodiscard]] LocationId target(EdgeId id) const { return boost::target(edges_.at(id), graph_); }
+  /// Edges leaving `id`, highest priority first (declaration order among equal priorities).
+  [[nodiscard]] const std::vector<EdgeId>& out_edges(LocationId id) const { return out_edges_.at(id); }
+  /// "label (source → target)".
+  [[nodiscard]] std::string describe_edge(EdgeId id) const;
+
+  [[nodiscard]] LocationId initial_location() const { return initial_location_; }
+  [[nodiscard]] const StateVector& initial_state() const { return initial_state_; }
+  [[nodiscard]] const std::vector<std::string>& discrete_names() const { return discrete_names_; }
+  [[nodiscard]] const StateVector& initial_discrete() const { return initial_discrete_; }
+  [[nodiscard]] const std::vector<TimeEvent>& time_events() const { return time_events_; }
+  /// Largest location dimension (width of trace tables).
+  [[nodiscard]] int max_dimension() const;
+
+ private:
+  HybridAutomaton() = default;
+
+  std::string name_;
+  AutomatonGraph graph_;
+  std::vector<AutomatonGraph::edge_descriptor> edges_;
+  std::vector<std::vector<EdgeId>> out_edges_;
+  LocationId initial_location_ = 0;
+  StateVector initial_state_;
+  std::vector<std::string> discrete_names_;
+  StateVector initial_discrete_;
+  std::vector<TimeEvent> time_events_;
+};
+
+}  // namespace trady

@@ -1,0 +1,69 @@
+#include "trady/automata/hybrid_automaton.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "trady/automata/validation.hpp"
+
+namespace trady {
+
+HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
+  if (auto problems = validate(spec); !problems.empty()) throw InvalidAutomaton(spec.name, std::move(problems));
+
+  HybridAutomaton h;
+  h.name_ = spec.name;
+  for (auto& loc : spec.locations) {
+    if (loc.state_names.empty()) {
+      for (int i = 0; i < loc.dimension; ++i) loc.state_names.push_back("x" + std::to_string(i));
+    }
+    boost::add_vertex(std::move(loc), h.graph_);
+  }
+  h.out_edges_.resize(boost::num_vertices(h.graph_));
+  for (auto& e : spec.edges) {
+    const LocationId s = h.location_id(e.source);
+    const LocationId t = h.location_id(e.target);
+    e.edge.id = h.edges_.size();
+    if (e.edge.label.empty()) e.edge.label = e.source + "->" + e.target;
+    auto [descriptor, added] = boost::add_edge(s, t, std::move(e.edge), h.graph_);
+    (void)added;
+    h.out_edges_[s].push_back(h.edges_.size());
+    h.edges_.push_back(descriptor);
+  }
+  for (auto& ids : h.out_edges_) {
+    std::stable_sort(ids.begin(), ids.end(),
+                     [&](EdgeId a, EdgeId b) { return h.edge(a).priority > h.edge(b).priority; });
+  }
+  h.initial_location_ = h.location_id(*spec.initial_location);
+  h.initial_state_ = std::move(spec.initial_state);
+  h.discrete_names_ = std::move(spec.discrete_names);
+  h.initial_discrete_ = std::move(spec.initial_discrete);
+  h.time_events_ = std::move(spec.time_events);
+  return h;
+}
+
+std::optional<LocationId> HybridAutomaton::find_location(std::string_view name) const {
+  for (LocationId v = 0; v < location_count(); ++v) {
+    if (graph_[v].name == name) return v;
+  }
+  return std::nullopt;
+}
+
+LocationId HybridAutomaton::location_id(std::string_view name) const {
+  if (auto id = find_location(name)) return *id;
+  std::string known;
+  for (LocationId v = 0; v < location_count(); ++v) known += (v ? ", " : "") + graph_[v].name;
+  throw std::out_of_range("automaton '" + name_ + "' has no location '" + std::string(name) +
+                          "'; known locations: " + known);
+}
+
+std::string HybridAutomaton::describe_edge(EdgeId id) const {
+  return edge(id).label + " (" + location(source(id)).name + " → " + location(target(id)).name + ")";
+}
+
+int HybridAutomaton::max_dimension() const {
+  int n = 0;
+  for (LocationId v = 0; v < location_count(); ++v) n = std::max(n, graph_[v].dimension);
+  return n;
+}
+
+}  // namespace trady

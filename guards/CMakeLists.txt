@@ -1,0 +1,3 @@
+trady_add_library(guards
+  SOURCES src/predicate.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

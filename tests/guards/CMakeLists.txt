@@ -1,0 +1,1 @@
+trady_add_test(guards_test SOURCES predicate_test.cpp LIBS trady::guards)
