@@ -1,1 +1,149 @@
-// placeholder
+#include "cvode_integrator.hpp"
+
+#include <cvode/cvode_ls.h>
+
+#include <stdexcept>
+
+namespace trady::detail {
+
+void check_cvode(int flag, const char* call) {
+  if (flag >= 0) return;
+  const char* name = CVodeGetReturnFlagName(flag);
+  std::string text = std::string(call) + " failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")";
+  throw CvodeError(text);
+}
+
+SundialsContext::SundialsContext() {
+  if (SUNContext_Create(nullptr, &context_) != 0 || context_ == nullptr) {
+    throw std::runtime_error("SUNContext_Create failed");
+  }
+}
+
+SundialsContext::~SundialsContext() { SUNContext_Free(&context_); }
+
+CvodeIntegrator::CvodeIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings)
+    : dimension_(dimension), storage_(StateVector::Zero(dimension)), dense_storage_(StateVector::Zero(dimension)) {
+  if (dimension <= 0) throw std::invalid_argument("CvodeIntegrator: dimension must be positive");
+  SUNContext ctx = context.get();
+  y_.reset(N_VMake_Serial(dimension, storage_.data(), ctx));
+  dense_.reset(N_VMake_Serial(dimension, dense_storage_.data(), ctx));
+  if (!y_ || !dense_) throw std::runtime_error("N_VMake_Serial failed");
+  memory_.reset(CVodeCreate(settings.method == Integrator::kBdf ? CV_BDF : CV_ADAMS, ctx));
+  if (!memory_) throw std::runtime_error("CVodeCreate failed");
+  check_cvode(CVodeSetErrHandlerFn(memory_.get(), &CvodeIntegrator::error_handler, this), "CVodeSetErrHandlerFn");
+  check_cvode(CVodeInit(memory_.get(), &CvodeIntegrator::rhs_trampoline, 0.0, y_.get()), "CVodeInit");
+  check_cvode(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
+  check_cvode(CVodeSStolerances(memory_.get(), settings.relative_tolerance, settings.absolute_tolerance),
+              "CVodeSStolerances");
+  // Dense direct linear solver for the Newton iteration (BDF and Adams alike).
+  matrix_.reset(SUNDenseMatrix(dimension, dimension, ctx));
+  if (!matrix_) throw std::runtime_error("SUNDenseMatrix failed");
+  linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx));
+  if (!linear_solver_) throw std::runtime_error("SUNLinSol_Dense failed");
+  check_cvode(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  if (settings.max_step_s > 0.0) check_cvode(CVodeSetMaxStep(memory_.get(), settings.max_step_s), "CVodeSetMaxStep");
+  check_cvode(CVodeSetNoInactiveRootWarn(memory_.get()), "CVodeSetNoInactiveRootWarn");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  // Order matters: CVODE memory first, then the solver, the matrix and the vector it references.
+  memory_.reset();
+  linear_solver_.reset();
+  matrix_.reset();
+  y_.reset();
+  dense_.reset();
+}
+
+void CvodeIntegrator::restart(double t0, ConstStateRef x0, RhsCallback rhs, RootCallback roots,
+                              const std::vector<int>& directions) {
+  if (x0.size() != dimension_) {
+    throw std::invalid_argument("CvodeIntegrator::restart: state has " + std::to_string(x0.size()) +
+                                " components, solver has " + std::to_string(dimension_));
+  }
+  rhs_ = std::move(rhs);
+  roots_ = std::move(roots);
+  storage_ = x0;
+  check_cvode(CVodeReInit(memory_.get(), t0, y_.get()), initialized_ ? "CVodeReInit" : "CVodeReInit (first start)");
+  initialized_ = true;
+  root_count_ = static_cast<int>(directions.size());
+  check_cvode(CVodeRootInit(memory_.get(), root_count_, root_count_ > 0 ? &CvodeIntegrator::root_trampoline : nullptr),
+              "CVodeRootInit");
+  if (root_count_ > 0) {
+    std::vector<int> dirs = directions;
+    check_cvode(CVodeSetRootDirection(memory_.get(), dirs.data()), "CVodeSetRootDirection");
+  }
+}
+
+int CvodeIntegrator::step(double stop_time, double& t_reached) {
+  check_cvode(CVodeSetStopTime(memory_.get(), stop_time), "CVodeSetStopTime");
+  pending_exception_ = nullptr;
+  last_error_.clear();
+  const int flag = CVode(memory_.get(), stop_time, y_.get(), &t_reached, CV_ONE_STEP);
+  if (pending_exception_) std::rethrow_exception(std::exchange(pending_exception_, nullptr));
+  if (flag < 0) {
+    const char* name = CVodeGetReturnFlagName(flag);
+    throw CvodeError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") +
+                             ")" + (last_error_.empty() ? "" : ": " + last_error_));
+  }
+  return flag;
+}
+
+ConstStateRef CvodeIntegrator::state() const { return storage_; }
+
+void CvodeIntegrator::interpolate(double t, StateRef y) const {
+  check_cvode(CVodeGetDky(memory_.get(), t, 0, dense_.get()), "CVodeGetDky");
+  y = dense_storage_;
+}
+
+std::vector<int> CvodeIntegrator::roots_found() const {
+  std::vector<int> found(static_cast<std::size_t>(root_count_), 0);
+  if (root_count_ > 0) check_cvode(CVodeGetRootInfo(memory_.get(), found.data()), "CVodeGetRootInfo");
+  return found;
+}
+
+void CvodeIntegrator::accumulate_statistics(SolverStatistics& s) const {
+  if (!initialized_) return;
+  long value = 0;
+  void* mem = memory_.get();
+  if (CVodeGetNumSteps(mem, &value) >= 0) s.steps += value;
+  if (CVodeGetNumRhsEvals(mem, &value) >= 0) s.rhs_evaluations += value;
+  if (CVodeGetNumGEvals(mem, &value) >= 0) s.root_evaluations += value;
+  if (CVodeGetNumJacEvals(mem, &value) >= 0) s.jacobian_evaluations += value;
+  if (CVodeGetNumErrTestFails(mem, &value) >= 0) s.error_test_failures += value;
+  if (CVodeGetNumNonlinSolvIters(mem, &value) >= 0) s.nonlinear_iterations += value;
+  if (CVodeGetNumNonlinSolvConvFails(mem, &value) >= 0) s.nonlinear_convergence_failures += value;
+}
+
+int CvodeIntegrator::rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
+    Eigen::Map<Eigen::VectorXd> xdot(N_VGetArrayPointer(ydot), self->dimension_);
+    self->rhs_(t, x, xdot);
+    return 0;
+  } catch (...) {
+    self->pending_exception_ = std::current_exception();
+    return -1;
+  }
+}
+
+int CvodeIntegrator::root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
+    self->roots_(t, x, std::span<double>(gout, static_cast<std::size_t>(self->root_count_)));
+    return 0;
+  } catch (...) {
+    self->pending_exception_ = std::current_exception();
+    return -1;
+  }
+}
+
+void CvodeIntegrator::error_handler(int, const char* module, const char* function, char* message, void* user_data) {
+  // Keep CVODE's message for the exception instead of printing it (only apps/ prints).
+  auto* self = static_cast<CvodeIntegrator*>(user_data);
+  self->last_error_ = std::string(module ? module : "") + "::" + (function ? function : "") + ": " +
+                      (message ? message : "");
+}
+
+}  // namespace trady::detail

@@ -188,7 +188,7 @@ std::string to_dot(const HybridAutomaton& automaton, const GraphAnalysis* analys
 }
 
 std::string to_json(const HybridAutomaton& automaton, const GraphAnalysis& analysis) {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;  // keeps the fields in the order written here
   const AutomatonGraph& graph = automaton.graph();
   auto names = [&](const std::vector<LocationId>& ids) {
     json list = json::array();

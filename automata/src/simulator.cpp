@@ -1,1 +1,497 @@
-// placeholder
+#include "trady/automata/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "cvode_integrator.hpp"
+
+namespace trady {
+namespace {
+
+// One CVODE root function of a location: a guard conjunct of an out edge, or an invariant conjunct.
+struct RootEntry {
+  bool invariant = false;
+  EdgeId edge = 0;
+  std::size_t conjunct = 0;
+};
+
+struct RootLayout {
+  std::vector<RootEntry> entries;
+  std::vector<int> directions;
+};
+
+// Thrown inside a run to stop it with a status; caught by Run::execute.
+struct RunStop {
+  RunStatus status;
+  std::string message;
+};
+
+std::string format_state(ConstStateRef x) {
+  std::ostringstream out;
+  out.precision(12);
+  out << '[';
+  for (Eigen::Index i = 0; i < x.size(); ++i) out << (i ? ", " : "") << x[i];
+  out << ']';
+  return out.str();
+}
+
+std::string format_time(double t) {
+  std::ostringstream out;
+  out.precision(15);
+  out << t << " s";
+  return out.str();
+}
+
+void check_options(const SimulationOptions& o) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("SimulationOptions: " + what);
+  };
+  require(o.end_time_s > o.start_time_s, "end_time_s must be greater than start_time_s");
+  require(o.relative_tolerance > 0.0, "relative_tolerance must be > 0 (e.g. 1e-8)");
+  require(o.absolute_tolerance > 0.0, "absolute_tolerance must be > 0 (e.g. 1e-10)");
+  require(o.max_step_s >= 0.0, "max_step_s must be ≥ 0 (0 means no limit)");
+  require(o.max_steps > 0, "max_steps must be > 0");
+  require(o.output_period_s >= 0.0, "output_period_s must be ≥ 0 (0 records events only)");
+  require(o.guard_tolerance >= 0.0, "guard_tolerance must be ≥ 0");
+  require(o.root_hysteresis >= 0.0, "root_hysteresis must be ≥ 0");
+  require(o.max_event_iterations >= 1, "max_event_iterations must be ≥ 1");
+  require(o.zeno.window_s > 0.0, "zeno.window_s must be > 0");
+  require(o.zeno.max_jumps >= 1, "zeno.max_jumps must be ≥ 1");
+  require(o.guard_semantics == GuardSemantics::kContinuous || o.sample_period_s > 0.0,
+          "sample_period_s must be > 0 for sampled guard semantics");
+}
+
+// The first tick phase + k·period that is ≥ t (k ≥ 0), with its index.
+std::pair<long, double> first_tick_at_or_after(double t, double phase, double period) {
+  long k = 0;
+  if (t > phase) k = static_cast<long>(std::ceil((t - phase) / period - 1e-9));
+  double tick = phase + static_cast<double>(k) * period;
+  while (tick < t) tick = phase + static_cast<double>(++k) * period;
+  return {k, tick};
+}
+
+class Run {
+ public:
+  Run(const HybridAutomaton& automaton, const SimulationOptions& options, ExecutionContext& context)
+      : automaton_(automaton), options_(options), context_(context) {
+    layouts_.resize(automaton.location_count());
+    if (options.guard_semantics == GuardSemantics::kContinuous) {
+      for (LocationId v = 0; v < automaton.location_count(); ++v) build_layout(v);
+    }
+  }
+
+  SimulationResult execute() {
+    const Location& initial = automaton_.location(context_.location);
+    if (context_.state.size() != initial.dimension) {
+      throw std::invalid_argument("ExecutionContext: state has " + std::to_string(context_.state.size()) +
+                                  " components but location '" + initial.name + "' has dimension " +
+                                  std::to_string(initial.dimension));
+    }
+    if (context_.discrete.size() != automaton_.initial_discrete().size()) {
+      throw std::invalid_argument("ExecutionContext: " + std::to_string(context_.discrete.size()) +
+                                  " discrete variables, the automaton has " +
+                                  std::to_string(automaton_.initial_discrete().size()));
+    }
+    if (!(options_.end_time_s > context_.time_s)) {
+      throw std::invalid_argument("SimulationOptions: end_time_s must be greater than the context's time " +
+                                  format_time(context_.time_s));
+    }
+    t_ = context_.time_s;
+    location_ = context_.location;
+    x_ = context_.state;
+    d_ = context_.discrete;
+    record(SampleKind::kInitial);
+
+    try {
+      schedule_ticks();
+      settle();
+      process_ticks_at(t_);
+      restart_solver(/*mask=*/!result_.events.empty());
+      integrate();
+    } catch (const RunStop& stop) {
+      result_.status = stop.status;
+      result_.message = stop.message;
+    } catch (const detail::CvodeError& e) {
+      result_.status = RunStatus::kSolverFailure;
+      result_.message = "solver failure in location '" + automaton_.location(location_).name + "' near t = " +
+                        format_time(t_) + ": " + e.what();
+    } catch (const std::exception& e) {
+      result_.status = RunStatus::kModelError;
+      result_.message = "model error in location '" + automaton_.location(location_).name + "' near t = " +
+                        format_time(t_) + ": " + e.what();
+    }
+    if (integrator_) integrator_->accumulate_statistics(result_.statistics);
+    record(SampleKind::kFinal);
+    result_.final_time_s = t_;
+    result_.final_location = location_;
+    result_.final_state = x_;
+    result_.final_discrete = d_;
+    context_.time_s = t_;
+    context_.location = location_;
+    context_.state = x_;
+    context_.discrete = d_;
+    return std::move(result_);
+  }
+
+ private:
+  void build_layout(LocationId v) {
+    RootLayout& layout = layouts_[v];
+    for (EdgeId e : automaton_.out_edges(v)) {
+      const auto& conjuncts = automaton_.edge(e).guard.conjuncts();
+      for (std::size_t k = 0; k < conjuncts.size(); ++k) {
+        layout.entries.push_back(RootEntry{false, e, k});
+        layout.directions.push_back(cvode_root_direction(conjuncts[k].direction));
+      }
+    }
+    const auto& invariant = automaton_.location(v).invariant.conjuncts();
+    for (std::size_t k = 0; k < invariant.size(); ++k) {
+      layout.entries.push_back(RootEntry{true, 0, k});
+      layout.directions.push_back(-1);  // an invariant conjunct is left when it falls through zero
+    }
+  }
+
+  double root_value(const RootEntry& entry, double t, ConstStateRef x) const {
+    const Predicate& p = entry.invariant ? automaton_.location(location_).invariant : automaton_.edge(entry.edge).guard;
+    return p.conjuncts()[entry.conjunct].function(t, x);
+  }
+
+  void schedule_ticks() {
+    for (const TimeEvent& te : automaton_.time_events()) {
+      auto [k, tick] = first_tick_at_or_after(t_, te.phase_s, te.period_s);
+      event_index_.push_back(k);
+      event_next_.push_back(tick);
+    }
+    if (options_.guard_semantics == GuardSemantics::kSampled) {
+      sample_origin_ = t_;
+      sample_index_ = 0;
+      sample_next_ = t_;
+    }
+  }
+
+  double next_stop() const {
+    double stop = options_.end_time_s;
+    for (double tick : event_next_) stop = std::min(stop, tick);
+    if (options_.guard_semantics == GuardSemantics::kSampled) stop = std::min(stop, sample_next_);
+    return stop;
+  }
+
+  void integrate() {
+    long steps = 0;
+    while (t_ < options_.end_time_s) {
+      const double stop = next_stop();
+      double reached = t_;
+      const int flag = integrator_->step(stop, reached);
+      if (++steps > options_.max_steps) {
+        throw RunStop{RunStatus::kSolverFailure, "more than max_steps = " + std::to_string(options_.max_steps) +
+                                                     " solver steps; raise max_steps or check the model near t = " +
+                                                     format_time(reached)};
+      }
+      emit_outputs(reached);
+      t_ = reached;
+      x_ = integrator_->state();
+      if (flag == CV_ROOT_RETURN) {
+        handle_roots();
+      } else if (flag == CV_TSTOP_RETURN && t_ < options_.end_time_s) {
+        const bool jumped = process_ticks_at(t_);
+        restart_solver(/*mask=*/jumped);
+      }
+    }
+  }
+
+  void emit_outputs(double up_to) {
+    if (options_.output_period_s <= 0.0) return;
+    if (output_index_ == 0) {
+      output_origin_ = result_.trace.front().time_s;
+      output_index_ = 1;
+    }
+    StateVector y(x_.size());
+    for (;;) {
+      const double t = output_origin_ + static_cast<double>(output_index_) * options_.output_period_s;
+      if (t > up_to || t > options_.end_time_s) break;
+      integrator_->interpolate(t, y);
+      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, y});
+      ++output_index_;
+    }
+  }
+
+  void handle_roots() {
+    const std::vector<int> found = integrator_->roots_found();
+    const RootLayout& layout = layouts_[location_];
+    std::set<EdgeId> triggered;
+    bool invariant_exit = false;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      if (found[i] == 0) continue;
+      if (layout.entries[i].invariant) {
+        invariant_exit = true;
+      } else {
+        triggered.insert(layout.entries[i].edge);
+      }
+    }
+    const auto chosen = pick_edge([&](EdgeId e) {
+      return invariant_exit || automaton_.edge(e).urgent || triggered.count(e) > 0;
+    });
+    if (!chosen) {
+      if (invariant_exit) throw_invariant_violation("left");
+      return;  // a conjunct crossed but its guard does not hold: keep integrating
+    }
+    jump(*chosen);
+    settle();
+    restart_solver(/*mask=*/true);
+  }
+
+  // Processes time events and sampled guard ticks due at t; returns whether a jump happened.
+  bool process_ticks_at(double t) {
+    bool jumped = false;
+    if (options_.guard_semantics == GuardSemantics::kSampled && sample_next_ == t) {
+      // Level-triggered at the tick, as a planner loop on hardware: the highest-priority enabled edge.
+      if (auto e = pick_edge([](EdgeId) { return true; })) {
+        jump(*e);
+        jumped = true;
+        settle();
+      } else if (!automaton_.location(location_).invariant.holds(t_, x_, options_.guard_tolerance)) {
+        throw_invariant_violation("was found outside");
+      }
+      sample_next_ = sample_origin_ + static_cast<double>(++sample_index_) * options_.sample_period_s;
+    }
+    const auto& events = automaton_.time_events();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      if (event_next_[i] != t) continue;
+      events[i].action(t, location_, x_, d_);
+      if (x_.size() != automaton_.location(location_).dimension) {
+        throw RunStop{RunStatus::kModelError, "time event '" + events[i].name + "' changed the state dimension"};
+      }
+      ++result_.statistics.time_events;
+      event_next_[i] = events[i].phase_s + static_cast<double>(++event_index_[i]) * events[i].period_s;
+    }
+    return jumped;
+  }
+
+  // The highest-priority enabled edge out of the current location among those `eligible`.
+  template <typename Eligible>
+  std::optional<EdgeId> pick_edge(Eligible eligible) {
+    std::optional<EdgeId> chosen;
+    for (EdgeId e : automaton_.out_edges(location_)) {
+      const Edge& edge = automaton_.edge(e);
+      if (chosen && edge.priority < automaton_.edge(*chosen).priority) break;
+      if (!eligible(e) || !edge.guard.holds(t_, x_, options_.guard_tolerance)) continue;
+      if (chosen) {
+        ++result_.statistics.nondeterministic_choices;  // a tie: the first declared wins
+        break;
+      }
+      chosen = e;
+    }
+    return chosen;
+  }
+
+  // Jumps at one instant until no urgent edge is enabled; then the invariant must hold, or an
+  // enabled edge must leave the location.
+  void settle() {
+    for (;;) {
+      auto e = pick_edge([&](EdgeId id) { return automaton_.edge(id).urgent; });
+      if (!e && !automaton_.location(location_).invariant.holds(t_, x_, options_.guard_tolerance)) {
+        e = pick_edge([](EdgeId) { return true; });
+        if (!e) throw_invariant_violation("was entered outside");
+      }
+      if (!e) return;
+      jump(*e);
+    }
+  }
+
+  void jump(EdgeId e) {
+    const Edge& edge = automaton_.edge(e);
+    const LocationId target = automaton_.target(e);
+    const Location& to = automaton_.location(target);
+    if (!instant_chain_.empty() && last_jump_time_ == t_) {
+      if (static_cast<int>(instant_chain_.size()) >= options_.max_event_iterations) {
+        std::string chain = automaton_.location(automaton_.source(instant_chain_.front())).name;
+        for (EdgeId id : instant_chain_) chain += " → " + automaton_.location(automaton_.target(id)).name;
+        throw RunStop{RunStatus::kEventIterationLimit,
+                      "more than max_event_iterations = " + std::to_string(options_.max_event_iterations) +
+                          " jumps at t = " + format_time(t_) + ": " + chain +
+                          "; an urgent cycle keeps firing without time passing"};
+      }
+    } else {
+      instant_chain_.clear();
+    }
+    StateVector pre = x_;
+    StateVector post;
+    try {
+      post = edge.reset ? edge.reset(t_, x_, d_) : x_;
+    } catch (const std::exception& ex) {
+      throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) + " threw at t = " +
+                                                format_time(t_) + ": " + ex.what()};
+    }
+    if (post.size() != to.dimension) {
+      throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) + " returned " +
+                                                std::to_string(post.size()) + " components; '" + to.name +
+                                                "' has dimension " + std::to_string(to.dimension)};
+    }
+    if (!post.allFinite()) {
+      throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) + " returned " +
+                                                format_state(post) + " at t = " + format_time(t_)};
+    }
+    record(SampleKind::kPreJump);
+    EventRecord event;
+    event.time_s = t_;
+    event.edge = e;
+    event.from = location_;
+    event.to = target;
+    event.label = edge.label;
+    event.guard_robustness = edge.guard.robustness(t_, pre);
+    event.iteration = static_cast<int>(instant_chain_.size());
+    event.pre_state = std::move(pre);
+    event.post_state = post;
+    event.actions = edge.actions;
+    event.actions.insert(event.actions.end(), to.entry_actions.begin(), to.entry_actions.end());
+    result_.events.push_back(std::move(event));
+    ++result_.statistics.jumps;
+    instant_chain_.push_back(e);
+    last_jump_time_ = t_;
+    location_ = target;
+    x_ = std::move(post);
+    record(SampleKind::kPostJump);
+    check_zeno(e);
+  }
+
+  void check_zeno(EdgeId e) {
+    window_.push_back({t_, e});
+    while (t_ - window_.front().first > options_.zeno.window_s) window_.pop_front();
+    if (static_cast<int>(window_.size()) <= options_.zeno.max_jumps) return;
+
+    ZenoReport report;
+    report.jumps_in_window = static_cast<int>(window_.size());
+    report.accumulation_time_estimate_s = t_;
+    // Geometric extrapolation of the last inter-jump intervals: t_∞ ≈ t + d·r/(1 − r).
+    std::vector<double> intervals;
+    for (std::size_t i = 1; i < window_.size(); ++i) intervals.push_back(window_[i].first - window_[i - 1].first);
+    const std::size_t k = std::min<std::size_t>(intervals.size(), 4);
+    if (k >= 2) {
+      const double last = intervals.back();
+      const double first = intervals[intervals.size() - k];
+      if (first > 0.0 && last > 0.0) {
+        const double r = std::pow(last / first, 1.0 / static_cast<double>(k - 1));
+        if (r < 1.0) report.accumulation_time_estimate_s = t_ + last * r / (1.0 - r);
+      }
+    }
+    std::set<EdgeId> seen;
+    for (const auto& [time, id] : window_) {
+      if (!seen.insert(id).second) continue;
+      report.edges_involved.push_back(automaton_.describe_edge(id));
+      report.guards_involved.push_back(automaton_.edge(id).guard.describe());
+    }
+    std::ostringstream msg;
+    msg.precision(10);
+    msg << "Zeno behaviour: " << report.jumps_in_window << " jumps within " << options_.zeno.window_s
+        << " s up to t = " << t_ << " s; accumulation time ≈ " << report.accumulation_time_estimate_s
+        << " s; edges:";
+    for (std::size_t i = 0; i < report.edges_involved.size(); ++i) {
+      msg << (i ? "," : "") << ' ' << report.edges_involved[i] << " [" << report.guards_involved[i] << ']';
+    }
+    result_.zeno = std::move(report);
+    throw RunStop{RunStatus::kZeno, msg.str()};
+  }
+
+  [[noreturn]] void throw_invariant_violation(const std::string& how) {
+    const Location& loc = automaton_.location(location_);
+    throw RunStop{RunStatus::kInvariantViolation,
+                  "location '" + loc.name + "' " + how + " its invariant '" + loc.invariant.describe() +
+                      "' at t = " + format_time(t_) + " with no enabled edge; state " + format_state(x_)};
+  }
+
+  void restart_solver(bool mask) {
+    const Location& loc = automaton_.location(location_);
+    if (integrator_ && integrator_->dimension() == loc.dimension) {
+      integrator_->accumulate_statistics(result_.statistics);
+      ++result_.statistics.reinitializations;
+    } else {
+      if (integrator_) {
+        integrator_->accumulate_statistics(result_.statistics);
+        ++result_.statistics.solver_rebuilds;
+      }
+      integrator_.reset();
+      const detail::IntegratorSettings settings{options_.integrator, options_.relative_tolerance,
+                                                options_.absolute_tolerance, options_.max_step_s};
+      integrator_ = std::make_unique<detail::CvodeIntegrator>(sundials_, loc.dimension, settings);
+    }
+    const RootLayout& layout = layouts_[location_];
+    // Mask root functions that sit on zero at the restart state: a root just handled must not be
+    // found again at the same instant. A masked function reads exactly 0 (CVODE keeps it inactive)
+    // until it moves farther than root_hysteresis from zero.
+    masked_.assign(layout.entries.size(), 0);
+    if (mask) {
+      for (std::size_t i = 0; i < layout.entries.size(); ++i) {
+        masked_[i] = std::abs(root_value(layout.entries[i], t_, x_)) <= options_.root_hysteresis ? 1 : 0;
+      }
+    }
+    const FlowFunction& flow = loc.flow;
+    auto rhs = [this, &flow](double t, ConstStateRef x, StateRef xdot) { flow(t, x, d_, xdot); };
+    auto roots = [this, &layout](double t, ConstStateRef x, std::span<double> values) {
+      for (std::size_t i = 0; i < layout.entries.size(); ++i) {
+        const double g = root_value(layout.entries[i], t, x);
+        if (masked_[i] && std::abs(g) <= options_.root_hysteresis) {
+          values[i] = 0.0;
+          continue;
+        }
+        masked_[i] = 0;
+        values[i] = g;
+      }
+    };
+    integrator_->restart(t_, x_, rhs, roots, layout.directions);
+  }
+
+  void record(SampleKind kind) { result_.trace.push_back(TraceSample{t_, location_, kind, x_}); }
+
+  const HybridAutomaton& automaton_;
+  const SimulationOptions& options_;
+  ExecutionContext& context_;
+  std::vector<RootLayout> layouts_;
+
+  double t_ = 0.0;
+  LocationId location_ = 0;
+  StateVector x_;
+  StateVector d_;
+  SimulationResult result_;
+
+  detail::SundialsContext sundials_;  // declared before the integrator: outlives it
+  std::unique_ptr<detail::CvodeIntegrator> integrator_;
+  std::vector<char> masked_;
+
+  std::vector<long> event_index_;
+  std::vector<double> event_next_;
+  double sample_origin_ = 0.0;
+  long sample_index_ = 0;
+  double sample_next_ = std::numeric_limits<double>::infinity();
+  double output_origin_ = 0.0;
+  long output_index_ = 0;
+
+  std::vector<EdgeId> instant_chain_;  // jumps at the current instant
+  double last_jump_time_ = -std::numeric_limits<double>::infinity();
+  std::deque<std::pair<double, EdgeId>> window_;  // jumps in the Zeno window
+};
+
+}  // namespace
+
+Simulator::Simulator(const HybridAutomaton& automaton, SimulationOptions options)
+    : automaton_(automaton), options_(std::move(options)) {
+  check_options(options_);
+}
+
+SimulationResult Simulator::run() const {
+  ExecutionContext context = ExecutionContext::initial(automaton_);
+  context.time_s = options_.start_time_s;
+  return run(context);
+}
+
+SimulationResult Simulator::run(ExecutionContext& context) const {
+  Run run(automaton_, options_, context);
+  return run.execute();
+}
+
+}  // namespace trady

@@ -1,1 +1,183 @@
-// placeholder
+#include "trady/automata/trace_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace trady {
+namespace {
+
+std::string_view kind_name(SampleKind kind) {
+  switch (kind) {
+    case SampleKind::kOutput: return "output";
+    case SampleKind::kPreJump: return "pre_jump";
+    case SampleKind::kPostJump: return "post_jump";
+    case SampleKind::kInitial: return "initial";
+    case SampleKind::kFinal: return "final";
+  }
+  return "output";
+}
+
+// Column i is named after state i when every location that has it agrees; otherwise x<i>.
+std::vector<std::string> state_columns(const HybridAutomaton& automaton) {
+  std::vector<std::string> names(static_cast<std::size_t>(automaton.max_dimension()));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::string common;
+    bool agree = true;
+    for (LocationId v = 0; v < automaton.location_count(); ++v) {
+      const auto& loc_names = automaton.location(v).state_names;
+      if (i >= loc_names.size()) continue;
+      if (common.empty()) common = loc_names[i];
+      agree = agree && loc_names[i] == common;
+    }
+    names[i] = agree && !common.empty() ? common : "x" + std::to_string(i);
+  }
+  return names;
+}
+
+void write_number(std::ostream& out, double v) {
+  if (std::isfinite(v)) {
+    out << v;
+  } else {
+    out << (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
+  }
+}
+
+void write_state_cell(std::ostream& out, const StateVector& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (i) out << ';';
+    write_number(out, x[i]);
+  }
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json state_json(const StateVector& x) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < x.size(); ++i) a.push_back(number_or_null(x[i]));
+  return a;
+}
+
+}  // namespace
+
+void write_trace_csv(std::ostream& out, const HybridAutomaton& automaton, const SimulationResult& result) {
+  const auto columns = state_columns(automaton);
+  out.precision(17);
+  out << "time_s,location,kind";
+  for (const auto& c : columns) out << ',' << c;
+  out << '\n';
+  for (const auto& s : result.trace) {
+    out << s.time_s << ',' << automaton.location(s.location).name << ',' << kind_name(s.kind);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      out << ',';
+      if (static_cast<Eigen::Index>(i) < s.state.size()) write_number(out, s.state[static_cast<Eigen::Index>(i)]);
+    }
+    out << '\n';
+  }
+  out.flush();
+}
+
+void write_events_csv(std::ostream& out, const HybridAutomaton& automaton, const SimulationResult& result) {
+  out.precision(17);
+  out << "time_s,iteration,from,to,label,guard_robustness,pre_state,post_state\n";
+  for (const auto& e : result.events) {
+    out << e.time_s << ',' << e.iteration << ',' << automaton.location(e.from).name << ','
+        << automaton.location(e.to).name << ',' << e.label << ',';
+    write_number(out, e.guard_robustness);
+    out << ',';
+    write_state_cell(out, e.pre_state);
+    out << ',';
+    write_state_cell(out, e.post_state);
+    out << '\n';
+  }
+  out.flush();
+}
+
+std::string result_to_json(const HybridAutomaton& automaton, const SimulationResult& result, bool include_trace) {
+  using nlohmann::json;
+  json j;
+  j["automaton"] = automaton.name();
+  j["status"] = std::string(to_string(result.status));
+  j["message"] = result.message;
+  j["final_time_s"] = result.final_time_s;
+  j["final_location"] = automaton.location(result.final_location).name;
+  j["final_state"] = state_json(result.final_state);
+  json events = json::array();
+  for (const auto& e : result.events) {
+    events.push_back({{"time_s", e.time_s},
+                      {"iteration", e.iteration},
+                      {"from", automaton.location(e.from).name},
+                      {"to", automaton.location(e.to).name},
+                      {"label", e.label},
+                      {"guard_robustness", number_or_null(e.guard_robustness)},
+                      {"pre_state", state_json(e.pre_state)},
+                      {"post_state", state_json(e.post_state)},
+                      {"actions", e.actions}});
+  }
+  j["events"] = std::move(events);
+  const auto& s = result.statistics;
+  j["statistics"] = {{"steps", s.steps},
+                     {"rhs_evaluations", s.rhs_evaluations},
+                     {"root_evaluations", s.root_evaluations},
+                     {"jacobian_evaluations", s.jacobian_evaluations},
+                     {"error_test_failures", s.error_test_failures},
+                     {"nonlinear_iterations", s.nonlinear_iterations},
+                     {"nonlinear_convergence_failures", s.nonlinear_convergence_failures},
+                     {"reinitializations", s.reinitializations},
+                     {"solver_rebuilds", s.solver_rebuilds},
+                     {"time_events", s.time_events},
+                     {"jumps", s.jumps},
+                     {"nondeterministic_choices", s.nondeterministic_choices}};
+  if (result.zeno) {
+    j["zeno"] = {{"accumulation_time_estimate_s", result.zeno->accumulation_time_estimate_s},
+                 {"jumps_in_window", result.zeno->jumps_in_window},
+                 {"edges_involved", result.zeno->edges_involved},
+                 {"guards_involved", result.zeno->guards_involved}};
+  } else {
+    j["zeno"] = nullptr;
+  }
+  if (include_trace) {
+    json trace = json::array();
+    for (const auto& t : result.trace) {
+      trace.push_back({{"time_s", t.time_s},
+                       {"location", automaton.location(t.location).name},
+                       {"kind", std::string(kind_name(t.kind))},
+                       {"state", state_json(t.state)}});
+    }
+    j["trace"] = std::move(trace);
+  }
+  return j.dump(2);
+}
+
+void write_result_files(const std::string& directory, const HybridAutomaton& automaton,
+                        const SimulationResult& result) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) throw std::runtime_error("cannot create output directory '" + directory + "': " + ec.message());
+  auto open = [&](const std::string& name) {
+    const fs::path path = fs::path(directory) / name;
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot write '" + path.string() + "': check the directory's permissions");
+    return out;
+  };
+  {
+    auto out = open("trace.csv");
+    write_trace_csv(out, automaton, result);
+  }
+  {
+    auto out = open("events.csv");
+    write_events_csv(out, automaton, result);
+  }
+  {
+    auto out = open("result.json");
+    out << result_to_json(automaton, result, false) << '\n';
+  }
+}
+
+}  // namespace trady

@@ -20,7 +20,7 @@ enum class GuardSemantics {
 /// Sliding-window Zeno detection: more than max_jumps jumps within window_s stops the run.
 struct ZenoOptions {
   double window_s = 0.02;
-  int max_jumps = 12;
+  int max_jumps = 20;
 };
 
 struct SimulationOptions {

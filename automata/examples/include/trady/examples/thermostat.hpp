@@ -23,6 +23,7 @@ HybridAutomaton make_thermostat(const ThermostatParameters& parameters = {});
 /// Closed form: off from x0 reaches low after (1/a) ln(x0/low); on from low reaches high after
 /// (1/a) ln((h/a − low)/(h/a − high)); off from high reaches low after (1/a) ln(high/low).
 std::vector<double> thermostat_switch_times(const ThermostatParameters& parameters, int count);
+/// Adams, rtol 1e-10, atol 1e-12, long enough for 21 switches.
 SimulationOptions thermostat_options(const ThermostatParameters& parameters = {});
 
 }  // namespace trady::examples

@@ -1,0 +1,125 @@
+#pragma once
+// RAII ownership of one CVODE instance (private to the automata library).
+//
+// The SUNDIALS context is owned by SundialsContext and must outlive every CvodeIntegrator made
+// from it. Every handle is a unique_ptr with its SUNDIALS destructor; every return code is checked
+// and turned into an exception naming the call. The C callbacks catch every exception, store it,
+// return −1 to CVODE, and the exception is rethrown after CVode returns.
+
+#include <exception>
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "trady/automata/simulation_options.hpp"
+#include "trady/automata/trace.hpp"
+#include "trady/guards/state.hpp"
+
+namespace trady::detail {
+
+/// A failure reported by SUNDIALS (as opposed to an exception thrown by a model callback).
+class CvodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws CvodeError("<call> failed with code N (<CVODE's name for N>)") when flag < 0.
+void check_cvode(int flag, const char* call);
+
+class SundialsContext {
+ public:
+  SundialsContext();
+  ~SundialsContext();
+  SundialsContext(const SundialsContext&) = delete;
+  SundialsContext& operator=(const SundialsContext&) = delete;
+  [[nodiscard]] SUNContext get() const { return context_; }
+
+ private:
+  SUNContext context_ = nullptr;
+};
+
+/// Right-hand side ẋ = f(t, x) of the current location.
+using RhsCallback = std::function<void(double t, ConstStateRef x, StateRef xdot)>;
+/// Root functions g_i(t, x), written to `values`.
+using RootCallback = std::function<void(double t, ConstStateRef x, std::span<double> values)>;
+
+struct IntegratorSettings {
+  Integrator method = Integrator::kBdf;
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;
+  double max_step_s = 0.0;
+};
+
+/// One CVODE instance for a fixed state dimension.
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  [[nodiscard]] int dimension() const { return dimension_; }
+
+  /// (Re)starts at (t0, x0) with a new right-hand side and root set: CVodeInit the first time,
+  /// CVodeReInit afterwards, then CVodeRootInit and CVodeSetRootDirection.
+  void restart(double t0, ConstStateRef x0, RhsCallback rhs, RootCallback roots, const std::vector<int>& directions);
+
+  /// One internal step (CV_ONE_STEP) not past stop_time. Returns CV_SUCCESS, CV_ROOT_RETURN or
+  /// CV_TSTOP_RETURN; `t_reached` is set to the time reached.
+  /// @throws what a callback threw, or std::runtime_error with CVODE's message on failure.
+  int step(double stop_time, double& t_reached);
+
+  /// The state CVODE returned from the last step (dim n).
+  [[nodiscard]] ConstStateRef state() const;
+  /// Dense output y(t) for t within the last step (CVodeGetDky, k = 0).
+  void interpolate(double t, StateRef y) const;
+  /// rootsfound of the last CV_ROOT_RETURN: ±1 for a crossing in that direction, 0 otherwise.
+  [[nodiscard]] std::vector<int> roots_found() const;
+
+  /// Adds this instance's counters since the last restart to `statistics`.
+  void accumulate_statistics(SolverStatistics& statistics) const;
+
+ private:
+  static int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
+  static int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data);
+  static void error_handler(int code, const char* module, const char* function, char* message, void* user_data);
+
+  struct NVectorDeleter {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+  };
+  struct MatrixDeleter {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+  };
+  struct LinearSolverDeleter {
+    void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+  };
+  struct CvodeDeleter {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+  };
+
+  int dimension_;
+  bool initialized_ = false;
+  int root_count_ = 0;
+  StateVector storage_;  // owned here, wrapped by N_VMake_Serial so SUNDIALS never frees it
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> y_;
+  StateVector dense_storage_;  // target of CVodeGetDky
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> dense_;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver_;
+  std::unique_ptr<void, CvodeDeleter> memory_;
+  RhsCallback rhs_;
+  RootCallback roots_;
+  std::exception_ptr pending_exception_;
+  std::string last_error_;
+};
+
+}  // namespace trady::detail
