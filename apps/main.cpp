@@ -1,0 +1,51 @@
+// The `trady` command-line tool: simulate the shipped examples and analyse their graphs.
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "example_command.hpp"
+#include "graph_command.hpp"
+
+#ifndef TRADY_VERSION
+#define TRADY_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"trady: hybrid automata — event-accurate simulation and graph analyses", "trady"};
+  app.set_version_flag("--version", std::string("trady ") + TRADY_VERSION);
+  app.require_subcommand(1);
+
+  trady::cli::ExampleCommandOptions example_options;
+  trady::cli::GraphCommandOptions graph_options;
+  CLI::App* example = trady::cli::add_example_command(app, example_options);
+  CLI::App* graph = trady::cli::add_graph_command(app, graph_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; usage mistakes exit 2 like other user errors.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (example->parsed()) return trady::cli::run_example_command(example_options, std::cout, std::cerr);
+    if (graph->parsed()) return trady::cli::run_graph_command(graph_options, std::cout);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "trady: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::out_of_range& e) {
+    std::cerr << "trady: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "trady: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "trady: internal error: " << e.what() << '\n';
+    return 70;
+  }
+  std::cerr << "trady: error: no command given; run trady --help\n";
+  return 2;
+}
