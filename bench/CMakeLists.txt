@@ -1,1 +1,23 @@
-# benchmarks
+# Benchmarks: programs that print figures (docs/performance.md). No timed assertions anywhere.
+
+# Event-time accuracy and cost: trady's Simulator (CVODE rootfinding) against a fixed-step RK4.
+add_executable(bench_event_accuracy event_accuracy.cpp)
+trady_warnings(bench_event_accuracy)
+target_link_libraries(bench_event_accuracy PRIVATE trady::examples trady::automata)
+target_compile_definitions(bench_event_accuracy PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# The program of docs/user-guide.md (a water tank with a fill/drain valve).
+add_executable(user_guide_tank user_guide_tank.cpp)
+trady_warnings(user_guide_tank)
+target_link_libraries(user_guide_tank PRIVATE trady::automata)
+
+# Smoke tests (label "bench", not "unit"). The root CMakeLists.txt calls enable_testing() only after
+# this directory has been added, and add_test() in a directory where testing is not enabled is
+# silently dropped, so testing is enabled here too (it applies to this directory and below).
+if(TRADY_BUILD_TESTS)
+  enable_testing()
+  add_test(NAME bench_event_accuracy_quick COMMAND bench_event_accuracy --quick)
+  set_tests_properties(bench_event_accuracy_quick PROPERTIES LABELS "bench" TIMEOUT 120)
+  add_test(NAME user_guide_tank COMMAND user_guide_tank ${CMAKE_CURRENT_BINARY_DIR}/user_guide_tank_out)
+  set_tests_properties(user_guide_tank PROPERTIES LABELS "bench" TIMEOUT 60)
+endif()

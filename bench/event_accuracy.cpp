@@ -1,0 +1,503 @@
+// Event-time accuracy against cost: trady's Simulator (CVODE rootfinding) versus a fixed-step
+// classical RK4 that finds guard crossings by a sign change between consecutive samples.
+//
+// Models: the bouncing ball (first 10 bounces) and the thermostat (first 20 switches) with the
+// default parameters of trady::examples; errors are measured against the closed forms
+// bouncing_ball_bounce_times / thermostat_switch_times.
+//
+// Usage: bench_event_accuracy [--quick]
+//   --quick  3 repetitions of one run each (a smoke test); the default is 15 repetitions of at
+//            least 20 ms each. Wall times are medians over the repetitions (std::chrono::steady_clock).
+
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "trady/automata/simulator.hpp"
+#include "trady/examples/bouncing_ball.hpp"
+#include "trady/examples/thermostat.hpp"
+
+#ifndef TRADY_BENCH_BUILD_TYPE
+#define TRADY_BENCH_BUILD_TYPE "unknown"
+#endif
+
+namespace trady::bench {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Timing
+
+struct TimingPlan {
+  int repetitions = 15;
+  double min_sample_s = 0.02;  // a sample repeats the run until it lasts at least this long
+};
+
+// Median wall time of one call of `run` [s].
+template <typename Run>
+double median_seconds_per_call(Run&& run, const TimingPlan& plan) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds_of = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const auto t0 = Clock::now();
+  run();  // warm-up, and a first estimate of the cost of one call
+  const double once = std::max(seconds_of(Clock::now() - t0), 1e-9);
+  const long calls = std::max(1L, static_cast<long>(std::ceil(plan.min_sample_s / once)));
+  std::vector<double> samples;
+  for (int r = 0; r < plan.repetitions; ++r) {
+    const auto start = Clock::now();
+    for (long c = 0; c < calls; ++c) run();
+    samples.push_back(seconds_of(Clock::now() - start) / static_cast<double>(calls));
+  }
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  return n % 2 == 1 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// One row of the table
+
+struct Row {
+  std::string method;
+  std::string setting;
+  bool example_default = false;     // the example's own options
+  int compared = 0;                 // events compared with the closed form
+  double max_error_s = 0.0;         // max_k |t_k − t_k*|
+  double max_interval_error_s = 0;  // max_k |(t_k − t_{k−1}) − (t_k* − t_{k−1}*)|, t_{−1} = 0
+  double us_per_event = 0.0;        // median wall time of a run / events in the run [µs]
+  long rhs_evaluations = 0;         // every call of the flow, per run
+  long steps = 0;                   // integrator steps, per run
+  long root_calls = 0;              // calls of the guard/root function vector, per run
+  std::string status;               // run status (trady) or "ok"
+};
+
+void compare_with_closed_form(const std::vector<double>& simulated, const std::vector<double>& exact, Row& row) {
+  row.compared = static_cast<int>(std::min(simulated.size(), exact.size()));
+  row.max_error_s = 0.0;
+  row.max_interval_error_s = 0.0;
+  for (int k = 0; k < row.compared; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    row.max_error_s = std::max(row.max_error_s, std::abs(simulated[i] - exact[i]));
+    const double sim_interval = simulated[i] - (i == 0 ? 0.0 : simulated[i - 1]);
+    const double exact_interval = exact[i] - (i == 0 ? 0.0 : exact[i - 1]);
+    row.max_interval_error_s = std::max(row.max_interval_error_s, std::abs(sim_interval - exact_interval));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// trady's Simulator
+
+// A copy of `automaton` whose flows count their calls in *counter (CVODE's own nfe leaves out the
+// calls made for the difference-quotient Jacobian; this counts every call).
+HybridAutomaton with_counted_flows(const HybridAutomaton& automaton, std::shared_ptr<long> counter) {
+  AutomatonSpec spec;
+  spec.name = automaton.name();
+  for (LocationId v = 0; v < automaton.location_count(); ++v) {
+    Location location = automaton.location(v);
+    location.flow = [flow = location.flow, counter](double t, ConstStateRef x, ConstStateRef d, StateRef xdot) {
+      ++*counter;
+      flow(t, x, d, xdot);
+    };
+    spec.locations.push_back(std::move(location));
+  }
+  for (EdgeId e = 0; e < automaton.edge_count(); ++e) {
+    spec.edges.push_back(EdgeSpec{automaton.location(automaton.source(e)).name,
+                                  automaton.location(automaton.target(e)).name, automaton.edge(e)});
+  }
+  spec.initial_location = automaton.location(automaton.initial_location()).name;
+  spec.initial_state = automaton.initial_state();
+  spec.discrete_names = automaton.discrete_names();
+  spec.initial_discrete = automaton.initial_discrete();
+  spec.time_events = automaton.time_events();
+  return HybridAutomaton::from_spec(std::move(spec));
+}
+
+std::vector<double> event_times(const SimulationResult& result) {
+  std::vector<double> times;
+  for (const auto& e : result.events) times.push_back(e.time_s);
+  return times;
+}
+
+std::string tolerance_label(double rtol) {
+  char text[32];
+  std::snprintf(text, sizeof text, "rtol %.0e", rtol);
+  return text;
+}
+
+std::vector<Row> trady_rows(const HybridAutomaton& automaton, const SimulationOptions& base,
+                            const std::vector<double>& exact, const TimingPlan& plan) {
+  auto counter = std::make_shared<long>(0);
+  const HybridAutomaton counted = with_counted_flows(automaton, counter);
+  std::vector<Row> rows;
+  for (Integrator method : {Integrator::kBdf, Integrator::kAdams}) {
+    for (double rtol : {1e-6, 1e-8, 1e-10, 1e-12}) {
+      SimulationOptions options = base;
+      options.integrator = method;
+      options.relative_tolerance = rtol;
+      Row row;
+      row.method = method == Integrator::kBdf ? "trady CVODE BDF" : "trady CVODE Adams";
+      row.setting = tolerance_label(rtol);
+      row.example_default = method == base.integrator && rtol == base.relative_tolerance;
+
+      *counter = 0;
+      const SimulationResult result = Simulator(counted, options).run();
+      row.rhs_evaluations = *counter;
+      row.steps = result.statistics.steps;
+      row.root_calls = result.statistics.root_evaluations;
+      row.status = std::string(to_string(result.status));
+      compare_with_closed_form(event_times(result), exact, row);
+
+      std::size_t events_in_run = result.events.size();
+      bool same_events = true;
+      const double seconds = median_seconds_per_call(
+          [&] {
+            const SimulationResult timed = Simulator(automaton, options).run();
+            same_events = same_events && timed.events.size() == events_in_run;
+          },
+          plan);
+      if (!same_events) row.status += " (timed runs differ)";
+      row.us_per_event = 1e6 * seconds / static_cast<double>(std::max<std::size_t>(events_in_run, 1));
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Fixed-step classical RK4 with sign-change event detection
+
+template <int N>
+using Vec = std::array<double, N>;
+
+template <int N>
+Vec<N> axpy(const Vec<N>& x, double a, const Vec<N>& y) {  // x + a·y
+  Vec<N> out;
+  for (int i = 0; i < N; ++i) out[i] = x[i] + a * y[i];
+  return out;
+}
+
+// Bouncing ball: ḣ = v, v̇ = −g; guard h ≤ 0 ∧ v ≤ 0; reset h' = 0, v' = −e v.
+struct BallModel {
+  static constexpr int kDim = 2;
+  double gravity_mps2;
+  double restitution;
+  void flow(int, const Vec<2>& x, Vec<2>& xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = -gravity_mps2;
+  }
+  double guard(int, const Vec<2>& x) const { return -x[0]; }  // "h ≤ 0" as g ≥ 0, rising
+  bool side_condition(int, const Vec<2>& x) const { return x[1] <= 0.0; }
+  Vec<2> reset(int&, const Vec<2>& x) const { return {0.0, -restitution * x[1]}; }
+};
+
+// Thermostat: mode 0 "off" ẋ = −a x, mode 1 "on" ẋ = h − a x; off → on at x ≤ low, on → off at x ≥ high.
+struct ThermostatModel {
+  static constexpr int kDim = 1;
+  double decay_rate_per_s;
+  double heating_rate;
+  double low_threshold;
+  double high_threshold;
+  void flow(int mode, const Vec<1>& x, Vec<1>& xdot) const {
+    xdot[0] = (mode == 1 ? heating_rate : 0.0) - decay_rate_per_s * x[0];
+  }
+  double guard(int mode, const Vec<1>& x) const { return mode == 0 ? low_threshold - x[0] : x[0] - high_threshold; }
+  bool side_condition(int, const Vec<1>&) const { return true; }
+  Vec<1> reset(int& mode, const Vec<1>& x) const {
+    mode = 1 - mode;
+    return x;
+  }
+};
+
+enum class Crossing {
+  kSampleAfter,          // the event is reported at the first sample past the sign change
+  kLinearInterpolation,  // the crossing is interpolated linearly between the two samples
+};
+
+struct Rk4Outcome {
+  std::vector<double> event_times;
+  long rhs_evaluations = 0;
+  long steps = 0;
+  long guard_calls = 0;
+};
+
+// Integrates from t = 0 until t ≥ end_time_s and at least min_events events have happened. After
+// an event the integration restarts at the reported event time from the reset state.
+template <typename Model>
+Rk4Outcome run_rk4(const Model& model, const Vec<Model::kDim>& x0, int mode0, double dt, double end_time_s,
+                   int min_events, Crossing crossing) {
+  constexpr int n = Model::kDim;
+  Rk4Outcome out;
+  int mode = mode0;
+  auto f = [&](const Vec<n>& x) {
+    Vec<n> xdot;
+    model.flow(mode, x, xdot);
+    ++out.rhs_evaluations;
+    return xdot;
+  };
+  Vec<n> x = x0;
+  double t = 0.0;
+  double segment_start = 0.0;  // t = segment_start + k·dt within a segment (no drift from summing dt)
+  long k = 0;
+  double g_old = model.guard(mode, x);
+  ++out.guard_calls;
+  const long step_cap = static_cast<long>(std::ceil(4.0 * end_time_s / dt)) + 1000;
+  while ((t < end_time_s || static_cast<int>(out.event_times.size()) < min_events) && out.steps < step_cap) {
+    const Vec<n> k1 = f(x);
+    const Vec<n> k2 = f(axpy<n>(x, 0.5 * dt, k1));
+    const Vec<n> k3 = f(axpy<n>(x, 0.5 * dt, k2));
+    const Vec<n> k4 = f(axpy<n>(x, dt, k3));
+    Vec<n> x_new;
+    for (int i = 0; i < n; ++i) x_new[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    ++out.steps;
+    ++k;
+    const double t_new = segment_start + static_cast<double>(k) * dt;
+    const double g_new = model.guard(mode, x_new);
+    ++out.guard_calls;
+    if (g_old < 0.0 && g_new >= 0.0 && model.side_condition(mode, x_new)) {
+      double t_event = t_new;
+      Vec<n> x_event = x_new;
+      if (crossing == Crossing::kLinearInterpolation) {
+        const double theta = g_old / (g_old - g_new);  // in (0, 1]
+        t_event = t + theta * (t_new - t);
+        for (int i = 0; i < n; ++i) x_event[i] = x[i] + theta * (x_new[i] - x[i]);
+      }
+      out.event_times.push_back(t_event);
+      x = model.reset(mode, x_event);
+      t = t_event;
+      segment_start = t_event;
+      k = 0;
+      g_old = model.guard(mode, x);
+      ++out.guard_calls;
+    } else {
+      x = x_new;
+      t = t_new;
+      g_old = g_new;
+    }
+  }
+  return out;
+}
+
+std::string step_label(double dt) {
+  char text[32];
+  std::snprintf(text, sizeof text, "dt %.0e s", dt);
+  return text;
+}
+
+template <typename Model>
+std::vector<Row> rk4_rows(const Model& model, const Vec<Model::kDim>& x0, int mode0, double end_time_s,
+                          const std::vector<double>& exact, const TimingPlan& plan) {
+  std::vector<Row> rows;
+  for (Crossing crossing : {Crossing::kSampleAfter, Crossing::kLinearInterpolation}) {
+    for (double dt : {1e-1, 1e-2, 1e-3, 1e-4}) {
+      const int min_events = static_cast<int>(exact.size());
+      const Rk4Outcome outcome = run_rk4(model, x0, mode0, dt, end_time_s, min_events, crossing);
+      Row row;
+      row.method = crossing == Crossing::kSampleAfter ? "RK4 sample-after" : "RK4 linear-interp";
+      row.setting = step_label(dt);
+      row.rhs_evaluations = outcome.rhs_evaluations;
+      row.steps = outcome.steps;
+      row.root_calls = outcome.guard_calls;
+      row.status = "ok";
+      compare_with_closed_form(outcome.event_times, exact, row);
+      double checksum = 0.0;
+      const double seconds = median_seconds_per_call(
+          [&] {
+            const Rk4Outcome timed = run_rk4(model, x0, mode0, dt, end_time_s, min_events, crossing);
+            checksum += timed.event_times.empty() ? 0.0 : timed.event_times.back();
+          },
+          plan);
+      if (!(checksum > 0.0)) row.status = "no events";
+      const double events = static_cast<double>(std::max<std::size_t>(outcome.event_times.size(), 1));
+      row.us_per_event = 1e6 * seconds / events;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Printing
+
+void print_rows(const std::vector<Row>& rows, int wanted) {
+  std::printf("%-19s %-11s %6s %13s %13s %11s %10s %9s %9s  %s\n", "method", "setting", "events", "max|dt_ev| s",
+              "max|dI| s", "us/event", "RHS evals", "steps", "g calls", "status");
+  for (const Row& r : rows) {
+    std::printf("%-19s %-10s%s %3d/%-2d %13.3e %13.3e %11.3f %10ld %9ld %9ld  %s\n", r.method.c_str(),
+                r.setting.c_str(), r.example_default ? "*" : " ", r.compared, wanted, r.max_error_s,
+                r.max_interval_error_s, r.us_per_event, r.rhs_evaluations, r.steps, r.root_calls, r.status.c_str());
+  }
+}
+
+// For each trady row: the cheapest row of each RK4 variant whose max event-time error is at most
+// trady's; when none is, the finest RK4 row for scale.
+void print_ratios(const std::vector<Row>& trady, const std::vector<Row>& rk4, int wanted) {
+  std::printf("\nRK4 needed for a comparable error (cheapest RK4 row with max|dt_ev| <= trady's, per variant):\n");
+  for (const Row& t : trady) {
+    std::printf("  %-17s %-10s err %.2e s, %.3f us/event, %ld RHS\n", t.method.c_str(), t.setting.c_str(),
+                t.max_error_s, t.us_per_event, t.rhs_evaluations);
+    for (std::string_view variant : {"RK4 sample-after", "RK4 linear-interp"}) {
+      const Row* best = nullptr;
+      const Row* finest = nullptr;
+      for (const Row& r : rk4) {
+        if (r.method != variant || r.compared != wanted) continue;
+        finest = &r;  // rows are in decreasing dt
+        if (r.max_error_s <= t.max_error_s && (best == nullptr || r.us_per_event < best->us_per_event)) best = &r;
+      }
+      if (best != nullptr) {
+        std::printf("      %-17s %-10s reaches it: err %.2e s; time %.2fx, RHS %.2fx trady's\n", best->method.c_str(),
+                    best->setting.c_str(), best->max_error_s, best->us_per_event / t.us_per_event,
+                    static_cast<double>(best->rhs_evaluations) / static_cast<double>(t.rhs_evaluations));
+      } else if (finest != nullptr) {
+        std::printf("      %-17s not reached; finest %-10s err %.2e s = %.3gx trady's; time %.2fx, RHS %.2fx\n",
+                    finest->method.c_str(), finest->setting.c_str(), finest->max_error_s,
+                    finest->max_error_s / t.max_error_s, finest->us_per_event / t.us_per_event,
+                    static_cast<double>(finest->rhs_evaluations) / static_cast<double>(t.rhs_evaluations));
+      }
+    }
+  }
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  std::string model = "unknown";
+  int processors = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("processor", 0) == 0) ++processors;
+    if (model == "unknown" && line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(colon + 2);
+    }
+  }
+  return model + " (" + std::to_string(processors) + " logical CPUs in /proc/cpuinfo)";
+}
+
+void print_header(const TimingPlan& plan, bool quick) {
+  utsname u{};
+  uname(&u);
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  std::printf("trady bench_event_accuracy%s\n", quick ? " --quick" : "");
+  std::printf("date:      %s\n", date);
+  std::printf("machine:   %s %s %s %s\n", u.sysname, u.release, u.version, u.machine);
+  std::printf("cpu:       %s\n", cpu_model().c_str());
+  std::printf("compiler:  %s, build type %s\n", __VERSION__, TRADY_BENCH_BUILD_TYPE);
+  std::printf("timing:    median of %d repetitions, each repeating the run for >= %.0f ms (steady_clock)\n",
+              plan.repetitions, 1e3 * plan.min_sample_s);
+  std::printf(
+      "columns:   max|dt_ev| = max over the compared events of |t_event - closed form|; max|dI| = max over the\n"
+      "           intervals between consecutive events (the first from t = 0) of |interval - closed form|;\n"
+      "           us/event = median wall time of one run / events in the run; RHS evals = calls of the flow\n"
+      "           (trady: counted in a wrapper, so CVODE's difference-quotient Jacobian calls are included);\n"
+      "           g calls = evaluations of the guard/root vector; * = the example's own options.\n"
+      "trady:     the example's options with the integrator and rtol changed, output_period_s = 0 (events only),\n"
+      "           end time halfway between the last compared event and the next one.\n"
+      "RK4:       classical RK4 at fixed dt, same flows re-implemented here; a crossing is a sign change of the\n"
+      "           guard between consecutive samples; sample-after reports the event at the sample after the sign\n"
+      "           change, linear-interp at the linear interpolation of the guard between the two samples; the\n"
+      "           reset is applied there and the integration restarts at the reported event time.\n");
+}
+
+// Whether every trady run completed and produced every compared event (a sanity check on the
+// setup, not on timing): the program exits with 1 otherwise.
+bool trady_rows_sound(const std::vector<Row>& rows, int wanted) {
+  bool sound = true;
+  for (const Row& r : rows) {
+    if (r.status != "completed" || r.compared != wanted) {
+      std::printf("!! %s %s: status %s, %d of %d events\n", r.method.c_str(), r.setting.c_str(), r.status.c_str(),
+                  r.compared, wanted);
+      sound = false;
+    }
+  }
+  return sound;
+}
+
+int run_benchmarks(bool quick) {
+  bool sound = true;
+  TimingPlan plan;
+  if (quick) {
+    plan.repetitions = 3;
+    plan.min_sample_s = 0.0;
+  }
+  print_header(plan, quick);
+
+  {
+    constexpr int kBounces = 10;
+    const examples::BouncingBallParameters p;
+    const auto exact = examples::bouncing_ball_bounce_times(p, kBounces + 1);
+    const std::vector<double> compared(exact.begin(), exact.begin() + kBounces);
+    SimulationOptions base = examples::bouncing_ball_options(p);
+    base.output_period_s = 0.0;
+    base.end_time_s = 0.5 * (exact[kBounces - 1] + exact[kBounces]);
+    std::printf("\n== bouncing ball: h0 = %g m, g = %g m/s^2, e = %g; first %d bounces (t_%d* = %.6f s), end %.6f s\n",
+                p.initial_height_m, p.gravity_mps2, p.restitution, kBounces, kBounces, exact[kBounces - 1],
+                base.end_time_s);
+    const auto trady = trady_rows(examples::make_bouncing_ball(p), base, compared, plan);
+    const BallModel model{p.gravity_mps2, p.restitution};
+    const auto rk4 = rk4_rows(model, Vec<2>{p.initial_height_m, 0.0}, 0, base.end_time_s, compared, plan);
+    std::vector<Row> all = trady;
+    all.insert(all.end(), rk4.begin(), rk4.end());
+    print_rows(all, kBounces);
+    print_ratios(trady, rk4, kBounces);
+    sound = trady_rows_sound(trady, kBounces) && sound;
+  }
+  {
+    constexpr int kSwitches = 20;
+    const examples::ThermostatParameters p;
+    const auto exact = examples::thermostat_switch_times(p, kSwitches + 1);
+    const std::vector<double> compared(exact.begin(), exact.begin() + kSwitches);
+    SimulationOptions base = examples::thermostat_options(p);
+    base.output_period_s = 0.0;
+    base.end_time_s = 0.5 * (exact[kSwitches - 1] + exact[kSwitches]);
+    std::printf(
+        "\n== thermostat: x0 = %g, low %g, high %g, a = %g 1/s, h = %g; first %d switches (t_%d* = %.6f s), end %.6f "
+        "s\n",
+        p.initial_temperature, p.low_threshold, p.high_threshold, p.decay_rate_per_s, p.heating_rate, kSwitches,
+        kSwitches, exact[kSwitches - 1], base.end_time_s);
+    const auto trady = trady_rows(examples::make_thermostat(p), base, compared, plan);
+    const ThermostatModel model{p.decay_rate_per_s, p.heating_rate, p.low_threshold, p.high_threshold};
+    const auto rk4 = rk4_rows(model, Vec<1>{p.initial_temperature}, 0, base.end_time_s, compared, plan);
+    std::vector<Row> all = trady;
+    all.insert(all.end(), rk4.begin(), rk4.end());
+    print_rows(all, kSwitches);
+    print_ratios(trady, rk4, kSwitches);
+    sound = trady_rows_sound(trady, kSwitches) && sound;
+  }
+  return sound ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace trady::bench
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--quick") {
+      quick = true;
+    } else {
+      std::fprintf(stderr, "bench_event_accuracy: unknown argument '%s'; usage: bench_event_accuracy [--quick]\n",
+                   argv[i]);
+      return 2;
+    }
+  }
+  try {
+    return trady::bench::run_benchmarks(quick);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_event_accuracy: %s\n", e.what());
+    return 1;
+  }
+}
