@@ -64,6 +64,8 @@ void check_options(const SimulationOptions& o) {
   require(o.max_event_iterations >= 1, "max_event_iterations must be ≥ 1");
   require(o.zeno.window_s > 0.0, "zeno.window_s must be > 0");
   require(o.zeno.max_jumps >= 1, "zeno.max_jumps must be ≥ 1");
+  require(o.zeno.geometric_jumps >= 2, "zeno.geometric_jumps must be ≥ 2");
+  require(o.zeno.accumulation_horizon_s >= 0.0, "zeno.accumulation_horizon_s must be ≥ 0 (0 disables rule 2)");
   require(o.guard_semantics == GuardSemantics::kContinuous || o.sample_period_s > 0.0,
           "sample_period_s must be > 0 for sampled guard semantics");
 }
@@ -113,7 +115,7 @@ class Run {
       schedule_ticks();
       settle();
       process_ticks_at(t_);
-      restart_solver(/*mask=*/!result_.events.empty());
+      restart_solver(/*shift_near_zero_roots=*/!result_.events.empty());
       integrate();
     } catch (const RunStop& stop) {
       result_.status = stop.status;
@@ -200,7 +202,7 @@ class Run {
         handle_roots();
       } else if (flag == CV_TSTOP_RETURN && t_ < options_.end_time_s) {
         const bool jumped = process_ticks_at(t_);
-        restart_solver(/*mask=*/jumped);
+        restart_solver(/*shift_near_zero_roots=*/jumped);
       }
     }
   }
@@ -224,26 +226,49 @@ class Run {
   void handle_roots() {
     const std::vector<int> found = integrator_->roots_found();
     const RootLayout& layout = layouts_[location_];
-    std::set<EdgeId> triggered;
+    // (edge, conjunct) pairs whose root was just located: they hold by construction (they crossed
+    // in their direction); the other conjuncts of the edge must hold within guard_tolerance.
+    std::set<std::pair<EdgeId, std::size_t>> crossed;
     bool invariant_exit = false;
     for (std::size_t i = 0; i < found.size(); ++i) {
-      if (found[i] == 0) continue;
+      if (found[i] == 0 || !moving_in_direction(layout, i)) continue;
       if (layout.entries[i].invariant) {
         invariant_exit = true;
       } else {
-        triggered.insert(layout.entries[i].edge);
+        crossed.emplace(layout.entries[i].edge, layout.entries[i].conjunct);
       }
     }
-    const auto chosen = pick_edge([&](EdgeId e) {
-      return invariant_exit || automaton_.edge(e).urgent || triggered.count(e) > 0;
-    });
+    const auto chosen = pick_edge(
+        [&](EdgeId e) {
+          if (invariant_exit || automaton_.edge(e).urgent) return true;
+          auto it = crossed.lower_bound({e, 0});
+          return it != crossed.end() && it->first == e;
+        },
+        [&](EdgeId e, std::size_t k) { return crossed.count({e, k}) > 0; });
     if (!chosen) {
       if (invariant_exit) throw_invariant_violation("left");
       return;  // a conjunct crossed but its guard does not hold: keep integrating
     }
     jump(*chosen);
     settle();
-    restart_solver(/*mask=*/true);
+    restart_solver(/*shift_near_zero_roots=*/true);
+  }
+
+  // Whether root function i moves in its crossing direction at the located root: a root whose
+  // function moves the other way (sub-tolerance noise, e.g. a micro-bounce below the solver's
+  // absolute tolerance) is ignored. The slope is a central difference along the flow.
+  bool moving_in_direction(const RootLayout& layout, std::size_t i) {
+    const int direction = layout.directions[i];
+    if (direction == 0) return true;
+    StateVector xdot(x_.size());
+    automaton_.location(location_).flow(t_, x_, d_, xdot);
+    const double delta = 1e-8 * std::max(1.0, std::abs(t_));
+    const StateVector ahead = x_ + delta * xdot;
+    const StateVector behind = x_ - delta * xdot;
+    const double slope =
+        (root_value(layout.entries[i], t_ + delta, ahead) - root_value(layout.entries[i], t_ - delta, behind)) /
+        (2.0 * delta);
+    return direction > 0 ? slope >= 0.0 : slope <= 0.0;
   }
 
   // Processes time events and sampled guard ticks due at t; returns whether a jump happened.
@@ -273,14 +298,27 @@ class Run {
     return jumped;
   }
 
+  static bool no_conjunct_crossed(EdgeId, std::size_t) { return false; }
+
+  // Whether `e`'s guard holds now: every conjunct holds within guard_tolerance, except those that
+  // `crossed(e, k)` reports as just located roots (they hold by construction).
+  template <typename Crossed>
+  bool guard_enabled(EdgeId e, Crossed crossed) const {
+    const auto& conjuncts = automaton_.edge(e).guard.conjuncts();
+    for (std::size_t k = 0; k < conjuncts.size(); ++k) {
+      if (!crossed(e, k) && conjuncts[k].function(t_, x_) < -options_.guard_tolerance) return false;
+    }
+    return true;
+  }
+
   // The highest-priority enabled edge out of the current location among those `eligible`.
-  template <typename Eligible>
-  std::optional<EdgeId> pick_edge(Eligible eligible) {
+  template <typename Eligible, typename Crossed = decltype(&no_conjunct_crossed)>
+  std::optional<EdgeId> pick_edge(Eligible eligible, Crossed crossed = &no_conjunct_crossed) {
     std::optional<EdgeId> chosen;
     for (EdgeId e : automaton_.out_edges(location_)) {
       const Edge& edge = automaton_.edge(e);
       if (chosen && edge.priority < automaton_.edge(*chosen).priority) break;
-      if (!eligible(e) || !edge.guard.holds(t_, x_, options_.guard_tolerance)) continue;
+      if (!eligible(e) || !guard_enabled(e, crossed)) continue;
       if (chosen) {
         ++result_.statistics.nondeterministic_choices;  // a tie: the first declared wins
         break;
@@ -360,37 +398,62 @@ class Run {
     check_zeno(e);
   }
 
+  // Geometric extrapolation t + d·r/(1 − r) of the last `count` intervals of `times` (ratio r
+  // from the first and last of them), when they shrink strictly; otherwise nullopt.
+  static std::optional<double> extrapolated_accumulation(const std::deque<double>& times, std::size_t count) {
+    if (count < 2 || times.size() < count + 1) return std::nullopt;
+    const std::size_t n = times.size();
+    double previous = std::numeric_limits<double>::infinity();
+    for (std::size_t i = n - count; i < n; ++i) {
+      const double d = times[i] - times[i - 1];
+      if (!(d > 0.0 && d < previous)) return std::nullopt;
+      previous = d;
+    }
+    const double first = times[n - count] - times[n - count - 1];
+    const double last = times[n - 1] - times[n - 2];
+    const double r = std::pow(last / first, 1.0 / static_cast<double>(count - 1));
+    return times.back() + last * r / (1.0 - r);
+  }
+
   void check_zeno(EdgeId e) {
-    window_.push_back({t_, e});
-    while (t_ - window_.front().first > options_.zeno.window_s) window_.pop_front();
-    if (static_cast<int>(window_.size()) <= options_.zeno.max_jumps) return;
+    const ZenoOptions& z = options_.zeno;
+    jump_times_.push_back(t_);
+    jump_edges_.push_back(e);
+    const std::size_t keep = static_cast<std::size_t>(std::max(z.max_jumps, z.geometric_jumps)) + 2;
+    while (jump_times_.size() > keep) {
+      jump_times_.pop_front();
+      jump_edges_.pop_front();
+    }
+    std::size_t in_window = 0;
+    while (in_window < jump_times_.size() && t_ - jump_times_[jump_times_.size() - 1 - in_window] <= z.window_s) {
+      ++in_window;
+    }
+    const auto accumulation = extrapolated_accumulation(jump_times_, static_cast<std::size_t>(z.geometric_jumps));
+    const bool window_rule = static_cast<int>(in_window) > z.max_jumps;
+    const bool accumulation_rule = accumulation && *accumulation - t_ < z.accumulation_horizon_s;
+    if (!window_rule && !accumulation_rule) return;
 
     ZenoReport report;
-    report.jumps_in_window = static_cast<int>(window_.size());
-    report.accumulation_time_estimate_s = t_;
-    // Geometric extrapolation of the last inter-jump intervals: t_∞ ≈ t + d·r/(1 − r).
-    std::vector<double> intervals;
-    for (std::size_t i = 1; i < window_.size(); ++i) intervals.push_back(window_[i].first - window_[i - 1].first);
-    const std::size_t k = std::min<std::size_t>(intervals.size(), 4);
-    if (k >= 2) {
-      const double last = intervals.back();
-      const double first = intervals[intervals.size() - k];
-      if (first > 0.0 && last > 0.0) {
-        const double r = std::pow(last / first, 1.0 / static_cast<double>(k - 1));
-        if (r < 1.0) report.accumulation_time_estimate_s = t_ + last * r / (1.0 - r);
-      }
-    }
+    const std::size_t involved = window_rule ? in_window : static_cast<std::size_t>(z.geometric_jumps) + 1;
+    report.jumps_in_window = static_cast<int>(involved);
+    const auto estimate = extrapolated_accumulation(jump_times_, std::min<std::size_t>(4, jump_times_.size() - 1));
+    report.accumulation_time_estimate_s = accumulation ? *accumulation : (estimate ? *estimate : t_);
     std::set<EdgeId> seen;
-    for (const auto& [time, id] : window_) {
+    for (std::size_t i = jump_edges_.size() - std::min(involved, jump_edges_.size()); i < jump_edges_.size(); ++i) {
+      const EdgeId id = jump_edges_[i];
       if (!seen.insert(id).second) continue;
       report.edges_involved.push_back(automaton_.describe_edge(id));
       report.guards_involved.push_back(automaton_.edge(id).guard.describe());
     }
     std::ostringstream msg;
     msg.precision(10);
-    msg << "Zeno behaviour: " << report.jumps_in_window << " jumps within " << options_.zeno.window_s
-        << " s up to t = " << t_ << " s; accumulation time ≈ " << report.accumulation_time_estimate_s
-        << " s; edges:";
+    msg << "Zeno behaviour: ";
+    if (window_rule) {
+      msg << in_window << " jumps within " << z.window_s << " s";
+    } else {
+      msg << z.geometric_jumps << " strictly shrinking inter-jump intervals";
+    }
+    msg << " up to t = " << t_ << " s; accumulation time ≈ " << report.accumulation_time_estimate_s << " s; edges:";
     for (std::size_t i = 0; i < report.edges_involved.size(); ++i) {
       msg << (i ? "," : "") << ' ' << report.edges_involved[i] << " [" << report.guards_involved[i] << ']';
     }
@@ -405,7 +468,7 @@ class Run {
                       "' at t = " + format_time(t_) + " with no enabled edge; state " + format_state(x_)};
   }
 
-  void restart_solver(bool mask) {
+  void restart_solver(bool shift_near_zero_roots) {
     const Location& loc = automaton_.location(location_);
     if (integrator_ && integrator_->dimension() == loc.dimension) {
       integrator_->accumulate_statistics(result_.statistics);
@@ -421,27 +484,21 @@ class Run {
       integrator_ = std::make_unique<detail::CvodeIntegrator>(sundials_, loc.dimension, settings);
     }
     const RootLayout& layout = layouts_[location_];
-    // Mask root functions that sit on zero at the restart state: a root just handled must not be
-    // found again at the same instant. A masked function reads exactly 0 (CVODE keeps it inactive)
-    // until it moves farther than root_hysteresis from zero.
-    masked_.assign(layout.entries.size(), 0);
-    if (mask) {
+    // After a jump, a root function that sits within root_hysteresis of zero is shifted to read
+    // exactly zero at the restart state. CVODE keeps an exactly-zero function inactive until it
+    // moves away, so the root just handled is not found again at the same instant, while a later
+    // genuine return through the boundary still is (a plain mask would hide micro-bounces).
+    offsets_.assign(layout.entries.size(), 0.0);
+    if (shift_near_zero_roots) {
       for (std::size_t i = 0; i < layout.entries.size(); ++i) {
-        masked_[i] = std::abs(root_value(layout.entries[i], t_, x_)) <= options_.root_hysteresis ? 1 : 0;
+        const double g = root_value(layout.entries[i], t_, x_);
+        if (std::abs(g) <= options_.root_hysteresis) offsets_[i] = g;
       }
     }
     const FlowFunction& flow = loc.flow;
     auto rhs = [this, &flow](double t, ConstStateRef x, StateRef xdot) { flow(t, x, d_, xdot); };
     auto roots = [this, &layout](double t, ConstStateRef x, std::span<double> values) {
-      for (std::size_t i = 0; i < layout.entries.size(); ++i) {
-        const double g = root_value(layout.entries[i], t, x);
-        if (masked_[i] && std::abs(g) <= options_.root_hysteresis) {
-          values[i] = 0.0;
-          continue;
-        }
-        masked_[i] = 0;
-        values[i] = g;
-      }
+      for (std::size_t i = 0; i < layout.entries.size(); ++i) values[i] = root_value(layout.entries[i], t, x) - offsets_[i];
     };
     integrator_->restart(t_, x_, rhs, roots, layout.directions);
   }
@@ -461,7 +518,7 @@ class Run {
 
   detail::SundialsContext sundials_;  // declared before the integrator: outlives it
   std::unique_ptr<detail::CvodeIntegrator> integrator_;
-  std::vector<char> masked_;
+  std::vector<double> offsets_;  // per root function, see restart_solver
 
   std::vector<long> event_index_;
   std::vector<double> event_next_;
@@ -473,7 +530,8 @@ class Run {
 
   std::vector<EdgeId> instant_chain_;  // jumps at the current instant
   double last_jump_time_ = -std::numeric_limits<double>::infinity();
-  std::deque<std::pair<double, EdgeId>> window_;  // jumps in the Zeno window
+  std::deque<double> jump_times_;  // the most recent jumps, for Zeno detection
+  std::deque<EdgeId> jump_edges_;
 };
 
 }  // namespace

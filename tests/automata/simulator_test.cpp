@@ -1,1 +1,274 @@
-// placeholder
+// Event semantics of the simulator on small automata whose answers are known exactly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "trady/automata/builder.hpp"
+#include "trady/automata/simulator.hpp"
+
+namespace trady {
+namespace {
+
+void unit_speed(double, ConstStateRef, StateRef xdot) { xdot.setConstant(1.0); }
+StateVector zero(int n) { return StateVector::Zero(n); }
+
+SimulationOptions short_run(double end) {
+  SimulationOptions o;
+  o.end_time_s = end;
+  o.output_period_s = 0.0;
+  return o;
+}
+
+TEST(Simulator, RootJustHandledIsNotFoundAgain) {
+  // GIVEN ẋ = 1 and a self-loop with identity reset on the rising guard x ≥ 1
+  AutomatonBuilder b("self_loop");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.edge("a", "a").on("cross").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  b.initial("a", zero(1));
+  const HybridAutomaton h = b.build();
+  // WHEN it runs past the crossing
+  const SimulationResult r = Simulator(h, short_run(3.0)).run();
+  // THEN the crossing is reported once, at t = 1
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].time_s, 1.0, 1e-12);
+}
+
+TEST(Simulator, GuardFiresWhenTheLastConjunctBecomesTrue) {
+  AutomatonBuilder b("conjunction");
+  b.location("a").states({"x", "y"}).flow([](double, ConstStateRef, StateRef xdot) { xdot << 1.0, 0.5; });
+  b.location("b").states({"x", "y"}).flow(unit_speed).terminal();
+  b.edge("a", "b").on("both").when(Predicate::component_at_least("x ≥ 1", 0, 1.0) &&
+                                    Predicate::component_at_least("y ≥ 1", 1, 1.0));
+  b.initial("a", zero(2));
+  const SimulationResult r = Simulator(b.build(), short_run(5.0)).run();
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].time_s, 2.0, 1e-10);  // x crossed at 1 (y = 0.5), y crosses at 2
+}
+
+TEST(Simulator, HighestPriorityWinsAndTiesAreCounted) {
+  AutomatonBuilder b("priorities");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.location("low").states({"x"}).flow(unit_speed).terminal();
+  b.location("high").states({"x"}).flow(unit_speed).terminal();
+  b.edge("a", "low").on("low").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).priority(1);
+  b.edge("a", "high").on("high").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).priority(3);
+  b.initial("a", zero(1));
+  const HybridAutomaton h = b.build();
+  const SimulationResult r = Simulator(h, short_run(2.0)).run();
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].label, "high");
+  EXPECT_EQ(r.statistics.nondeterministic_choices, 0);
+
+  AutomatonBuilder tie("tie");
+  tie.location("a").states({"x"}).flow(unit_speed);
+  tie.location("b").states({"x"}).flow(unit_speed).terminal();
+  tie.edge("a", "b").on("first").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  tie.edge("a", "b").on("second").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  tie.initial("a", zero(1));
+  const SimulationResult rt = Simulator(tie.build(), short_run(2.0)).run();
+  ASSERT_EQ(rt.events.size(), 1u);
+  EXPECT_EQ(rt.events[0].label, "first");
+  EXPECT_EQ(rt.statistics.nondeterministic_choices, 1);
+}
+
+TEST(Simulator, UrgentEdgesFireAtTheSameInstantInOrder) {
+  AutomatonBuilder b("chain");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.location("b").states({"x"}).flow(unit_speed);
+  b.location("c").states({"x"}).flow(unit_speed).terminal();
+  b.edge("a", "b").on("ab").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  b.edge("b", "c").on("bc").urgent();
+  b.initial("a", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(2.0)).run();
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].time_s, r.events[1].time_s);
+  EXPECT_EQ(r.events[0].iteration, 0);
+  EXPECT_EQ(r.events[1].iteration, 1);
+  EXPECT_EQ(r.events[1].label, "bc");
+}
+
+TEST(Simulator, UrgentCycleHitsTheEventIterationBoundWithTheLocationsNamed) {
+  AutomatonBuilder b("ping_pong");
+  b.location("ping").states({"x"}).flow(unit_speed);
+  b.location("pong").states({"x"}).flow(unit_speed);
+  b.edge("ping", "pong").on("hit").urgent();
+  b.edge("pong", "ping").on("back").urgent();
+  b.initial("ping", zero(1));
+  SimulationOptions o = short_run(1.0);
+  o.max_event_iterations = 5;
+  const SimulationResult r = Simulator(b.build(), o).run();
+  ASSERT_EQ(r.status, RunStatus::kEventIterationLimit) << r.message;
+  EXPECT_NE(r.message.find("ping → pong → ping"), std::string::npos) << r.message;
+  EXPECT_EQ(r.events.size(), 5u);
+}
+
+TEST(Simulator, InvariantExitWithoutEnabledEdgeStopsWithLocationTimeAndState) {
+  AutomatonBuilder b("leaky");
+  b.location("bounded").states({"x"}).flow(unit_speed).invariant(Predicate::component_at_most("x ≤ 1", 0, 1.0));
+  b.initial("bounded", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(3.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kInvariantViolation);
+  EXPECT_NEAR(r.final_time_s, 1.0, 1e-10);
+  EXPECT_NE(r.message.find("location 'bounded' left its invariant 'x ≤ 1'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("at t = 1"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("state [1"), std::string::npos) << r.message;
+  // The trace is complete up to the failure.
+  EXPECT_EQ(r.trace.back().kind, SampleKind::kFinal);
+  EXPECT_NEAR(r.trace.back().time_s, 1.0, 1e-10);
+}
+
+TEST(Simulator, InvariantExitFiresAnEnabledTimeoutEdge) {
+  // A timer τ with invariant τ ≤ 2 and an always-true edge: the edge fires when the invariant ends.
+  AutomatonBuilder b("timeout");
+  b.location("waiting").states({"tau"}).flow(unit_speed).invariant(Predicate::component_at_most("τ ≤ 2", 0, 2.0));
+  b.location("done").states({"tau"}).flow(unit_speed).terminal();
+  b.edge("waiting", "done").on("timeout");
+  b.initial("waiting", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(5.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].time_s, 2.0, 1e-10);
+}
+
+TEST(Simulator, EnteringALocationOutsideItsInvariantIsAnError) {
+  AutomatonBuilder b("bad_entry");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.location("b").states({"x"}).flow(unit_speed).invariant(Predicate::component_at_most("x ≤ 0.5", 0, 0.5));
+  b.edge("a", "b").on("go").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  b.initial("a", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(3.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kInvariantViolation);
+  EXPECT_NE(r.message.find("location 'b' was entered outside its invariant"), std::string::npos) << r.message;
+}
+
+TEST(Simulator, TimeEventsAreHitExactly) {
+  std::vector<double> ticks;
+  AutomatonBuilder b("clock");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.every("tick", 0.1, [&ticks](double t, LocationId, StateRef, StateRef) { ticks.push_back(t); }, 0.05);
+  b.initial("a", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(1.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  ASSERT_EQ(ticks.size(), 10u);  // 0.05, 0.15, …, 0.95
+  for (std::size_t k = 0; k < ticks.size(); ++k) EXPECT_EQ(ticks[k], 0.05 + static_cast<double>(k) * 0.1);
+  EXPECT_EQ(r.statistics.time_events, 10);
+}
+
+TEST(Simulator, SampledControllerMatchesTheDiscreteClosedForm) {
+  // ẋ = u with u held between ticks and u ← −x at every tick T: x_{k+1} = (1 − T) x_k exactly.
+  const double period = 0.1;
+  AutomatonBuilder b("zero_order_hold");
+  b.location("a").states({"x"}).flow([](double, ConstStateRef, ConstStateRef u, StateRef xdot) { xdot[0] = u[0]; });
+  b.discrete({"u"}, StateVector::Zero(1));
+  b.every("control", period, [](double, LocationId, StateRef x, StateRef u) { u[0] = -x[0]; });
+  b.initial("a", StateVector::Ones(1));
+  // Ticks at 0, 0.1, …, 0.9 (a tick at end_time is not processed).
+  const SimulationResult r = Simulator(b.build(), short_run(1.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_EQ(r.statistics.time_events, 10);
+  EXPECT_NEAR(r.final_state[0], std::pow(1.0 - period, 10), 1e-12);
+  EXPECT_NEAR(r.final_discrete[0], -std::pow(1.0 - period, 9), 1e-12);
+}
+
+TEST(Simulator, ExceptionsInFlowsStopTheRunWithAModelError) {
+  AutomatonBuilder b("throwing");
+  b.location("a").states({"x"}).flow([](double t, ConstStateRef, StateRef xdot) {
+    if (t > 0.5) throw std::runtime_error("flow undefined after 0.5 s");
+    xdot[0] = 1.0;
+  });
+  b.initial("a", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(1.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kModelError);
+  EXPECT_NE(r.message.find("flow undefined after 0.5 s"), std::string::npos) << r.message;
+}
+
+TEST(Simulator, ResetErrorsAreReportedWithTheEdge) {
+  AutomatonBuilder b("bad_reset");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.edge("a", "a").on("explode").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).reset([](double, ConstStateRef x) {
+    if (x[0] > 0.5) throw std::domain_error("cannot reset beyond 0.5");
+    return StateVector(x);
+  });
+  b.initial("a", zero(1));
+  const SimulationResult r = Simulator(b.build(), short_run(2.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kResetError);
+  EXPECT_NE(r.message.find("explode (a → a)"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("cannot reset beyond 0.5"), std::string::npos) << r.message;
+}
+
+TEST(Simulator, OutputSamplesComeAtTheOutputRateAndEventsCarryExactStates) {
+  AutomatonBuilder b("ramp");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.edge("a", "a").on("wrap").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).reset([](double, ConstStateRef) {
+    return StateVector::Zero(1).eval();
+  });
+  b.initial("a", zero(1));
+  SimulationOptions o = short_run(2.5);
+  o.output_period_s = 0.25;
+  const SimulationResult r = Simulator(b.build(), o).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  ASSERT_EQ(r.events.size(), 2u);
+  int outputs = 0;
+  for (const auto& s : r.trace) {
+    if (s.kind != SampleKind::kOutput) continue;
+    ++outputs;
+    // x(t) = t − ⌊t⌋ (sawtooth); at the wrap instants the dense output is the pre-jump value 1.
+    const double expected = s.time_s - std::floor(s.time_s);
+    const double alt = expected == 0.0 ? 1.0 : expected;
+    EXPECT_TRUE(std::abs(s.state[0] - expected) < 1e-9 || std::abs(s.state[0] - alt) < 1e-9)
+        << "t = " << s.time_s << " x = " << s.state[0];
+  }
+  EXPECT_EQ(outputs, 10);  // 0.25 … 2.5
+  EXPECT_NEAR(r.events[0].pre_state[0], 1.0, 1e-12);
+  EXPECT_EQ(r.events[0].post_state[0], 0.0);
+}
+
+TEST(Simulator, RunContinuesFromAContext) {
+  AutomatonBuilder b("ramp");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.initial("a", zero(1));
+  const HybridAutomaton h = b.build();
+  ExecutionContext context = ExecutionContext::initial(h, 7);
+  SimulationOptions o = short_run(1.0);
+  (void)Simulator(h, o).run(context);
+  EXPECT_NEAR(context.time_s, 1.0, 1e-15);
+  o.end_time_s = 2.0;
+  const SimulationResult r = Simulator(h, o).run(context);
+  EXPECT_NEAR(r.final_state[0], 2.0, 1e-9);
+  EXPECT_EQ(context.seed, 7u);
+}
+
+TEST(Simulator, RejectsBadOptionsByName) {
+  AutomatonBuilder b("ramp");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.initial("a", zero(1));
+  const HybridAutomaton h = b.build();
+  SimulationOptions o;
+  o.relative_tolerance = 0.0;
+  try {
+    (void)Simulator(h, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("relative_tolerance"), std::string::npos);
+  }
+  SimulationOptions s;
+  s.guard_semantics = GuardSemantics::kSampled;
+  s.sample_period_s = 0.0;
+  EXPECT_THROW((void)Simulator(h, s), std::invalid_argument);
+}
+
+TEST(Simulator, SolverFailureIsReportedNotThrown) {
+  // ẋ = x² from 1 blows up at t = 1.
+  AutomatonBuilder b("blow_up");
+  b.location("a").states({"x"}).flow([](double, ConstStateRef x, StateRef xdot) { xdot[0] = x[0] * x[0]; });
+  b.initial("a", StateVector::Ones(1));
+  const SimulationResult r = Simulator(b.build(), short_run(2.0)).run();
+  ASSERT_EQ(r.status, RunStatus::kSolverFailure);
+  EXPECT_NE(r.message.find("CVode failed"), std::string::npos) << r.message;
+  EXPECT_LT(r.final_time_s, 1.0 + 1e-3);
+}
+
+}  // namespace
+}  // namespace trady

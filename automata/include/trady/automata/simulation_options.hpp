@@ -17,10 +17,17 @@ enum class GuardSemantics {
   kSampled,     ///< guards (and invariants) are checked at ticks of sample_period_s, as on hardware
 };
 
-/// Sliding-window Zeno detection: more than max_jumps jumps within window_s stops the run.
+/// Zeno detection; either rule stops the run with status kZeno.
+///  1. sliding window: more than max_jumps jumps within the last window_s seconds;
+///  2. accumulation: the last geometric_jumps inter-jump intervals shrink strictly and their
+///     geometric extrapolation puts the accumulation time less than accumulation_horizon_s ahead.
+/// Rule 2 stops fast-converging cascades (a ball with low restitution) before their states fall
+/// below the solver's absolute tolerance, where the integration would be meaningless.
 struct ZenoOptions {
   double window_s = 0.02;
   int max_jumps = 20;
+  int geometric_jumps = 8;
+  double accumulation_horizon_s = 1e-3;
 };
 
 struct SimulationOptions {
@@ -35,11 +42,12 @@ struct SimulationOptions {
   /// Samples of the trace every output_period_s from CVODE's dense output (0: events only).
   double output_period_s = 0.01;
 
-  /// A conjunct holds when g ≥ −guard_tolerance.
-  double guard_tolerance = 1e-9;
+  /// A conjunct holds when g ≥ −guard_tolerance (absolute, in the conjunct's own unit). A conjunct
+  /// whose root CVODE has just located counts as holding whatever its residual.
+  double guard_tolerance = 1e-12;
   /// After a jump, root functions of the new location with |g| ≤ root_hysteresis at the jump
-  /// state are masked until they move farther away from zero, so a root just handled is not
-  /// found again at the same instant.
+  /// state are shifted by that value so they read exactly zero there: CVODE keeps them inactive
+  /// until they move away, so a root just handled is not found again at the same instant.
   double root_hysteresis = 1e-10;
   /// Bound on jumps at one instant (urgent edges enabled on entry).
   int max_event_iterations = 32;
