@@ -42,29 +42,9 @@ namespace {
 // Timing
 
 struct TimingPlan {
-  int repetitions = 15;
-  double min_sample_s = 0.02;  // a sample repeats the run until it lasts at least this long
+  int repetitions = 21;
+  double min_sample_s = 0.01;  // a sample repeats the run until it lasts at least this long
 };
-
-// Median wall time of one call of `run` [s].
-template <typename Run>
-double median_seconds_per_call(Run&& run, const TimingPlan& plan) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds_of = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
-  const auto t0 = Clock::now();
-  run();  // warm-up, and a first estimate of the cost of one call
-  const double once = std::max(seconds_of(Clock::now() - t0), 1e-9);
-  const long calls = std::max(1L, static_cast<long>(std::ceil(plan.min_sample_s / once)));
-  std::vector<double> samples;
-  for (int r = 0; r < plan.repetitions; ++r) {
-    const auto start = Clock::now();
-    for (long c = 0; c < calls; ++c) run();
-    samples.push_back(seconds_of(Clock::now() - start) / static_cast<double>(calls));
-  }
-  std::sort(samples.begin(), samples.end());
-  const std::size_t n = samples.size();
-  return n % 2 == 1 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
-}
 
 // ---------------------------------------------------------------------------------------------
 // One row of the table
@@ -72,16 +52,54 @@ double median_seconds_per_call(Run&& run, const TimingPlan& plan) {
 struct Row {
   std::string method;
   std::string setting;
-  bool example_default = false;     // the example's own options
-  int compared = 0;                 // events compared with the closed form
-  double max_error_s = 0.0;         // max_k |t_k − t_k*|
-  double max_interval_error_s = 0;  // max_k |(t_k − t_{k−1}) − (t_k* − t_{k−1}*)|, t_{−1} = 0
-  double us_per_event = 0.0;        // median wall time of a run / events in the run [µs]
-  long rhs_evaluations = 0;         // every call of the flow, per run
-  long steps = 0;                   // integrator steps, per run
-  long root_calls = 0;              // calls of the guard/root function vector, per run
-  std::string status;               // run status (trady) or "ok"
+  bool example_default = false;      // the example's own options
+  int compared = 0;                  // events compared with the closed form
+  double max_error_s = 0.0;          // max_k |t_k − t_k*|
+  double max_interval_error_s = 0;   // max_k |(t_k − t_{k−1}) − (t_k* − t_{k−1}*)|, t_{−1} = 0
+  double us_per_event = 0.0;         // median wall time of a run / events in the run [µs]
+  double us_per_event_min = 0.0;     // the same with the fastest repetition [µs]
+  long rhs_evaluations = 0;          // every call of the flow, per run
+  long steps = 0;                    // integrator steps, per run
+  long root_calls = 0;               // calls of the guard/root function vector, per run
+  std::string status;                // run status (trady) or "ok"
+  std::function<std::size_t()> run;  // one timed run; returns the number of events it simulated
+  std::size_t events_in_run = 0;
 };
+
+// Times every row's run: each repetition takes one sample of every row in turn (so a change of
+// load on the machine during the benchmark affects all rows alike), a sample repeating the run
+// until it lasts min_sample_s. Sets us_per_event (median) and us_per_event_min.
+void time_rows(const std::vector<Row*>& rows, const TimingPlan& plan) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds_of = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  std::vector<long> calls;
+  for (Row* row : rows) {
+    const auto t0 = Clock::now();
+    (void)row->run();  // warm-up, and a first estimate of the cost of one run
+    const double once = std::max(seconds_of(Clock::now() - t0), 1e-9);
+    calls.push_back(std::max(1L, static_cast<long>(std::ceil(plan.min_sample_s / once))));
+  }
+  std::vector<std::vector<double>> samples(rows.size());
+  for (int r = 0; r < plan.repetitions; ++r) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      bool same_events = true;
+      const auto start = Clock::now();
+      for (long c = 0; c < calls[i]; ++c) same_events = (rows[i]->run() == rows[i]->events_in_run) && same_events;
+      samples[i].push_back(seconds_of(Clock::now() - start) / static_cast<double>(calls[i]));
+      if (!same_events && rows[i]->status.find("differ") == std::string::npos)
+        rows[i]->status += " (timed runs differ)";
+    }
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<double>& s = samples[i];
+    std::sort(s.begin(), s.end());
+    const std::size_t n = s.size();
+    const double median = n % 2 == 1 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+    const double events = static_cast<double>(std::max<std::size_t>(rows[i]->events_in_run, 1));
+    rows[i]->us_per_event = 1e6 * median / events;
+    rows[i]->us_per_event_min = 1e6 * s.front() / events;
+  }
+}
 
 void compare_with_closed_form(const std::vector<double>& simulated, const std::vector<double>& exact, Row& row) {
   row.compared = static_cast<int>(std::min(simulated.size(), exact.size()));
@@ -136,8 +154,9 @@ std::string tolerance_label(double rtol) {
   return text;
 }
 
+// `automaton` must outlive the rows (their run closures refer to it).
 std::vector<Row> trady_rows(const HybridAutomaton& automaton, const SimulationOptions& base,
-                            const std::vector<double>& exact, const TimingPlan& plan) {
+                            const std::vector<double>& exact) {
   auto counter = std::make_shared<long>(0);
   const HybridAutomaton counted = with_counted_flows(automaton, counter);
   std::vector<Row> rows;
@@ -159,16 +178,8 @@ std::vector<Row> trady_rows(const HybridAutomaton& automaton, const SimulationOp
       row.status = std::string(to_string(result.status));
       compare_with_closed_form(event_times(result), exact, row);
 
-      std::size_t events_in_run = result.events.size();
-      bool same_events = true;
-      const double seconds = median_seconds_per_call(
-          [&] {
-            const SimulationResult timed = Simulator(automaton, options).run();
-            same_events = same_events && timed.events.size() == events_in_run;
-          },
-          plan);
-      if (!same_events) row.status += " (timed runs differ)";
-      row.us_per_event = 1e6 * seconds / static_cast<double>(std::max<std::size_t>(events_in_run, 1));
+      row.events_in_run = result.events.size();
+      row.run = [&automaton, options] { return Simulator(automaton, options).run().events.size(); };
       rows.push_back(row);
     }
   }
@@ -297,7 +308,7 @@ std::string step_label(double dt) {
 
 template <typename Model>
 std::vector<Row> rk4_rows(const Model& model, const Vec<Model::kDim>& x0, int mode0, double end_time_s,
-                          const std::vector<double>& exact, const TimingPlan& plan) {
+                          const std::vector<double>& exact) {
   std::vector<Row> rows;
   for (Crossing crossing : {Crossing::kSampleAfter, Crossing::kLinearInterpolation}) {
     for (double dt : {1e-1, 1e-2, 1e-3, 1e-4}) {
@@ -311,16 +322,10 @@ std::vector<Row> rk4_rows(const Model& model, const Vec<Model::kDim>& x0, int mo
       row.root_calls = outcome.guard_calls;
       row.status = "ok";
       compare_with_closed_form(outcome.event_times, exact, row);
-      double checksum = 0.0;
-      const double seconds = median_seconds_per_call(
-          [&] {
-            const Rk4Outcome timed = run_rk4(model, x0, mode0, dt, end_time_s, min_events, crossing);
-            checksum += timed.event_times.empty() ? 0.0 : timed.event_times.back();
-          },
-          plan);
-      if (!(checksum > 0.0)) row.status = "no events";
-      const double events = static_cast<double>(std::max<std::size_t>(outcome.event_times.size(), 1));
-      row.us_per_event = 1e6 * seconds / events;
+      row.events_in_run = outcome.event_times.size();
+      row.run = [model, x0, mode0, dt, end_time_s, min_events, crossing] {
+        return run_rk4(model, x0, mode0, dt, end_time_s, min_events, crossing).event_times.size();
+      };
       rows.push_back(row);
     }
   }
@@ -331,12 +336,13 @@ std::vector<Row> rk4_rows(const Model& model, const Vec<Model::kDim>& x0, int mo
 // Printing
 
 void print_rows(const std::vector<Row>& rows, int wanted) {
-  std::printf("%-19s %-11s %6s %13s %13s %11s %10s %9s %9s  %s\n", "method", "setting", "events", "max|dt_ev| s",
-              "max|dI| s", "us/event", "RHS evals", "steps", "g calls", "status");
+  std::printf("%-19s %-11s %6s %12s %12s %10s %10s %9s %9s %9s  %s\n", "method", "setting", "events", "max|dt_ev| s",
+              "max|dI| s", "us/ev med", "us/ev min", "RHS evals", "steps", "g calls", "status");
   for (const Row& r : rows) {
-    std::printf("%-19s %-10s%s %3d/%-2d %13.3e %13.3e %11.3f %10ld %9ld %9ld  %s\n", r.method.c_str(),
+    std::printf("%-19s %-10s%s %3d/%-2d %12.3e %12.3e %10.2f %10.2f %9ld %9ld %9ld  %s\n", r.method.c_str(),
                 r.setting.c_str(), r.example_default ? "*" : " ", r.compared, wanted, r.max_error_s,
-                r.max_interval_error_s, r.us_per_event, r.rhs_evaluations, r.steps, r.root_calls, r.status.c_str());
+                r.max_interval_error_s, r.us_per_event, r.us_per_event_min, r.rhs_evaluations, r.steps, r.root_calls,
+                r.status.c_str());
   }
 }
 
@@ -395,12 +401,14 @@ void print_header(const TimingPlan& plan, bool quick) {
   std::printf("machine:   %s %s %s %s\n", u.sysname, u.release, u.version, u.machine);
   std::printf("cpu:       %s\n", cpu_model().c_str());
   std::printf("compiler:  %s, build type %s\n", __VERSION__, TRADY_BENCH_BUILD_TYPE);
-  std::printf("timing:    median of %d repetitions, each repeating the run for >= %.0f ms (steady_clock)\n",
-              plan.repetitions, 1e3 * plan.min_sample_s);
+  std::printf(
+      "timing:    %d repetitions; a repetition takes one sample of every row in turn, a sample repeats the run\n"
+      "           for >= %.0f ms (steady_clock); us/ev med = median sample, us/ev min = fastest sample\n",
+      plan.repetitions, 1e3 * plan.min_sample_s);
   std::printf(
       "columns:   max|dt_ev| = max over the compared events of |t_event - closed form|; max|dI| = max over the\n"
       "           intervals between consecutive events (the first from t = 0) of |interval - closed form|;\n"
-      "           us/event = median wall time of one run / events in the run; RHS evals = calls of the flow\n"
+      "           us/ev = wall time of one run / events in the run; RHS evals = calls of the flow per run\n"
       "           (trady: counted in a wrapper, so CVODE's difference-quotient Jacobian calls are included);\n"
       "           g calls = evaluations of the guard/root vector; * = the example's own options.\n"
       "trady:     the example's options with the integrator and rtol changed, output_period_s = 0 (events only),\n"
@@ -425,56 +433,88 @@ bool trady_rows_sound(const std::vector<Row>& rows, int wanted) {
   return sound;
 }
 
+// One model's comparison: its title, the number of events compared, the trady and the RK4 rows.
+struct Comparison {
+  std::string title;
+  int wanted = 0;
+  std::vector<Row> trady;
+  std::vector<Row> rk4;
+};
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return in ? one + " " + five + " " + fifteen : std::string("unknown");
+}
+
 int run_benchmarks(bool quick) {
-  bool sound = true;
   TimingPlan plan;
   if (quick) {
     plan.repetitions = 3;
     plan.min_sample_s = 0.0;
   }
   print_header(plan, quick);
+  std::printf("load avg:  %s (1, 5, 15 min) before the runs\n", load_average().c_str());
 
+  char title[256];
+  std::vector<Comparison> comparisons;
+
+  constexpr int kBounces = 10;
+  const examples::BouncingBallParameters ball;
+  const HybridAutomaton ball_automaton = examples::make_bouncing_ball(ball);
   {
-    constexpr int kBounces = 10;
-    const examples::BouncingBallParameters p;
-    const auto exact = examples::bouncing_ball_bounce_times(p, kBounces + 1);
+    const auto exact = examples::bouncing_ball_bounce_times(ball, kBounces + 1);
     const std::vector<double> compared(exact.begin(), exact.begin() + kBounces);
-    SimulationOptions base = examples::bouncing_ball_options(p);
+    SimulationOptions base = examples::bouncing_ball_options(ball);
     base.output_period_s = 0.0;
     base.end_time_s = 0.5 * (exact[kBounces - 1] + exact[kBounces]);
-    std::printf("\n== bouncing ball: h0 = %g m, g = %g m/s^2, e = %g; first %d bounces (t_%d* = %.6f s), end %.6f s\n",
-                p.initial_height_m, p.gravity_mps2, p.restitution, kBounces, kBounces, exact[kBounces - 1],
-                base.end_time_s);
-    const auto trady = trady_rows(examples::make_bouncing_ball(p), base, compared, plan);
-    const BallModel model{p.gravity_mps2, p.restitution};
-    const auto rk4 = rk4_rows(model, Vec<2>{p.initial_height_m, 0.0}, 0, base.end_time_s, compared, plan);
-    std::vector<Row> all = trady;
-    all.insert(all.end(), rk4.begin(), rk4.end());
-    print_rows(all, kBounces);
-    print_ratios(trady, rk4, kBounces);
-    sound = trady_rows_sound(trady, kBounces) && sound;
+    std::snprintf(title, sizeof title,
+                  "bouncing ball: h0 = %g m, g = %g m/s^2, e = %g; first %d bounces (t_%d* = %.6f s), end %.6f s",
+                  ball.initial_height_m, ball.gravity_mps2, ball.restitution, kBounces, kBounces, exact[kBounces - 1],
+                  base.end_time_s);
+    const BallModel model{ball.gravity_mps2, ball.restitution};
+    comparisons.push_back({title, kBounces, trady_rows(ball_automaton, base, compared),
+                           rk4_rows(model, Vec<2>{ball.initial_height_m, 0.0}, 0, base.end_time_s, compared)});
   }
+
+  constexpr int kSwitches = 20;
+  const examples::ThermostatParameters thermostat;
+  const HybridAutomaton thermostat_automaton = examples::make_thermostat(thermostat);
   {
-    constexpr int kSwitches = 20;
-    const examples::ThermostatParameters p;
-    const auto exact = examples::thermostat_switch_times(p, kSwitches + 1);
+    const auto exact = examples::thermostat_switch_times(thermostat, kSwitches + 1);
     const std::vector<double> compared(exact.begin(), exact.begin() + kSwitches);
-    SimulationOptions base = examples::thermostat_options(p);
+    SimulationOptions base = examples::thermostat_options(thermostat);
     base.output_period_s = 0.0;
     base.end_time_s = 0.5 * (exact[kSwitches - 1] + exact[kSwitches]);
-    std::printf(
-        "\n== thermostat: x0 = %g, low %g, high %g, a = %g 1/s, h = %g; first %d switches (t_%d* = %.6f s), end %.6f "
-        "s\n",
-        p.initial_temperature, p.low_threshold, p.high_threshold, p.decay_rate_per_s, p.heating_rate, kSwitches,
-        kSwitches, exact[kSwitches - 1], base.end_time_s);
-    const auto trady = trady_rows(examples::make_thermostat(p), base, compared, plan);
-    const ThermostatModel model{p.decay_rate_per_s, p.heating_rate, p.low_threshold, p.high_threshold};
-    const auto rk4 = rk4_rows(model, Vec<1>{p.initial_temperature}, 0, base.end_time_s, compared, plan);
-    std::vector<Row> all = trady;
-    all.insert(all.end(), rk4.begin(), rk4.end());
-    print_rows(all, kSwitches);
-    print_ratios(trady, rk4, kSwitches);
-    sound = trady_rows_sound(trady, kSwitches) && sound;
+    std::snprintf(title, sizeof title,
+                  "thermostat: x0 = %g, low %g, high %g, a = %g 1/s, h = %g; first %d switches (t_%d* = %.6f s), "
+                  "end %.6f s",
+                  thermostat.initial_temperature, thermostat.low_threshold, thermostat.high_threshold,
+                  thermostat.decay_rate_per_s, thermostat.heating_rate, kSwitches, kSwitches, exact[kSwitches - 1],
+                  base.end_time_s);
+    const ThermostatModel model{thermostat.decay_rate_per_s, thermostat.heating_rate, thermostat.low_threshold,
+                                thermostat.high_threshold};
+    comparisons.push_back({title, kSwitches, trady_rows(thermostat_automaton, base, compared),
+                           rk4_rows(model, Vec<1>{thermostat.initial_temperature}, 0, base.end_time_s, compared)});
+  }
+
+  std::vector<Row*> timed;
+  for (Comparison& c : comparisons) {
+    for (Row& r : c.trady) timed.push_back(&r);
+    for (Row& r : c.rk4) timed.push_back(&r);
+  }
+  time_rows(timed, plan);
+  std::printf("load avg:  %s (1, 5, 15 min) after the runs\n", load_average().c_str());
+
+  bool sound = true;
+  for (const Comparison& c : comparisons) {
+    std::printf("\n== %s\n", c.title.c_str());
+    std::vector<Row> all = c.trady;
+    all.insert(all.end(), c.rk4.begin(), c.rk4.end());
+    print_rows(all, c.wanted);
+    print_ratios(c.trady, c.rk4, c.wanted);
+    sound = trady_rows_sound(c.trady, c.wanted) && sound;
   }
   return sound ? 0 : 1;
 }
