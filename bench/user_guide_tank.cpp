@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "trady/automata/builder.hpp"
 #include "trady/automata/graph_analysis.hpp"
@@ -144,6 +145,21 @@ int main(int argc, char** argv) {
   const trady::SimulationResult sampled_result = trady::Simulator(tank, sampled).run();
   std::printf("sampled guards (1 s): %zu jumps, first at t = %.3f s (continuous: %.3f s)\n",
               sampled_result.events.size(), sampled_result.events.front().time_s, result.events.front().time_s);
+
+  // A misconfigured tank whose valve would close above the rim: the safety edge fires instead.
+  TankParameters misconfigured = parameters;
+  misconfigured.high_level_m = 2.8;
+  const trady::HybridAutomaton bad_tank = make_tank(misconfigured);
+  const trady::SimulationResult spilled = trady::Simulator(bad_tank, options).run();
+  const trady::EventRecord& spill = spilled.events.front();
+  // Closed form: filling from h0 reaches the rim after τ ln((q/c − h0) / (q/c − rim)).
+  const double tau_s = misconfigured.area_m2 / misconfigured.drain_coefficient_m2ps;
+  const double full_m = misconfigured.inflow_m3ps / misconfigured.drain_coefficient_m2ps;
+  const double spill_s =
+      tau_s * std::log((full_m - misconfigured.initial_level_m) / (full_m - misconfigured.rim_level_m));
+  std::printf("high level 2.8 m: %zu jump, '%s' at t = %.6f s (closed form %.6f s), action %s, ends in '%s'\n",
+              spilled.events.size(), spill.label.c_str(), spill.time_s, spill_s, spill.actions.front().c_str(),
+              bad_tank.location(spilled.final_location).name.c_str());
 
   // --- Step 5: write trace.csv, events.csv and result.json ------------------------------------
   trady::write_result_files(out_dir, tank, result);
