@@ -27,8 +27,9 @@ void print_events(std::ostream& out, const HybridAutomaton& automaton, const Sim
     return;
   }
   using Align = TextTable::Align;
-  TextTable table({"#", "time [s]", "from", "", "to", "label", "guard robustness"},
-                  {Align::kRight, Align::kRight, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kRight});
+  TextTable table(
+      {"#", "time [s]", "from", "", "to", "label", "guard robustness"},
+      {Align::kRight, Align::kRight, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kRight});
   for (std::size_t i = 0; i < result.events.size(); ++i) {
     const EventRecord& e = result.events[i];
     table.add_row({std::to_string(i + 1), format_fixed(e.time_s, 12), automaton.location(e.from).name, "→",
@@ -77,9 +78,7 @@ void print_statistics(std::ostream& out, const SolverStatistics& s) {
 
 CLI::App* add_example_command(CLI::App& app, ExampleCommandOptions& options) {
   CLI::App* sub = app.add_subcommand("example", "Simulate a shipped example and print its event log");
-  sub->add_option("NAME", options.name, "Example to run, one of: " + known_examples())
-      ->required()
-      ->type_name("");
+  sub->add_option("NAME", options.name, "Example to run, one of: " + known_examples())->required()->type_name("");
   sub->add_flag("--json", options.json, "Print the result as JSON (without the trace) instead of the text report");
   sub->add_option("--out", options.output_directory,
                   "Also write trace.csv, events.csv and result.json into this directory (created if missing)")
@@ -103,10 +102,9 @@ int run_example_command(const ExampleCommandOptions& options, std::ostream& out,
   if (options.json) {
     out << result_to_json(automaton, result, false) << '\n';
   } else {
-    out << "example " << options.name << ": status " << to_string(result.status) << " after "
-        << result.events.size() << " event" << (result.events.size() == 1 ? "" : "s") << ", final time "
-        << format_fixed(result.final_time_s, 12) << " s in " << automaton.location(result.final_location).name
-        << '\n';
+    out << "example " << options.name << ": status " << to_string(result.status) << " after " << result.events.size()
+        << " event" << (result.events.size() == 1 ? "" : "s") << ", final time "
+        << format_fixed(result.final_time_s, 12) << " s in " << automaton.location(result.final_location).name << '\n';
     out << '\n';
     print_events(out, automaton, result);
     out << "\nstatus:  " << to_string(result.status) << '\n';

@@ -51,8 +51,9 @@ void print_text(std::ostream& out, const HybridAutomaton& h, const GraphAnalysis
   if (h.edge_count() == 0) {
     out << "  none\n";
   } else {
-    TextTable edges({"id", "label", "source", "", "target", "guard", "priority", "urgent"},
-                    {Align::kRight, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kRight});
+    TextTable edges(
+        {"id", "label", "source", "", "target", "guard", "priority", "urgent"},
+        {Align::kRight, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kLeft, Align::kRight});
     for (EdgeId e = 0; e < h.edge_count(); ++e) {
       const Edge& edge = h.edge(e);
       edges.add_row({std::to_string(e), edge.label, h.location(h.source(e)).name, "→", h.location(h.target(e)).name,

@@ -9,8 +9,8 @@
 namespace trady::cli {
 
 struct GraphCommandOptions {
-  std::string model;              ///< an example name
-  std::string format = "text";    ///< "text" (aligned tables), "dot" (Graphviz) or "json"
+  std::string model;            ///< an example name
+  std::string format = "text";  ///< "text" (aligned tables), "dot" (Graphviz) or "json"
 };
 
 /// Registers the `graph` subcommand; parsed values land in `options`.

@@ -112,8 +112,7 @@ AutomatonBuilder& AutomatonBuilder::discrete(std::vector<std::string> names, Sta
   return *this;
 }
 
-AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, TimeEventAction action,
-                                          double phase_s) {
+AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, TimeEventAction action, double phase_s) {
   time_events_.push_back(TimeEvent{std::move(name), period_s, phase_s, std::move(action)});
   return *this;
 }

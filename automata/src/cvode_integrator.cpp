@@ -82,8 +82,8 @@ int CvodeIntegrator::step(double stop_time, double& t_reached) {
   if (pending_exception_) std::rethrow_exception(std::exchange(pending_exception_, nullptr));
   if (flag < 0) {
     const char* name = CVodeGetReturnFlagName(flag);
-    throw CvodeError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") +
-                             ")" + (last_error_.empty() ? "" : ": " + last_error_));
+    throw CvodeError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")" +
+                     (last_error_.empty() ? "" : ": " + last_error_));
   }
   return flag;
 }
@@ -142,8 +142,8 @@ int CvodeIntegrator::root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gou
 void CvodeIntegrator::error_handler(int, const char* module, const char* function, char* message, void* user_data) {
   // Keep CVODE's message for the exception instead of printing it (only apps/ prints).
   auto* self = static_cast<CvodeIntegrator*>(user_data);
-  self->last_error_ = std::string(module ? module : "") + "::" + (function ? function : "") + ": " +
-                      (message ? message : "");
+  self->last_error_ =
+      std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (message ? message : "");
 }
 
 }  // namespace trady::detail

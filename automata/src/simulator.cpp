@@ -122,12 +122,12 @@ class Run {
       result_.message = stop.message;
     } catch (const detail::CvodeError& e) {
       result_.status = RunStatus::kSolverFailure;
-      result_.message = "solver failure in location '" + automaton_.location(location_).name + "' near t = " +
-                        format_time(t_) + ": " + e.what();
+      result_.message = "solver failure in location '" + automaton_.location(location_).name +
+                        "' near t = " + format_time(t_) + ": " + e.what();
     } catch (const std::exception& e) {
       result_.status = RunStatus::kModelError;
-      result_.message = "model error in location '" + automaton_.location(location_).name + "' near t = " +
-                        format_time(t_) + ": " + e.what();
+      result_.message = "model error in location '" + automaton_.location(location_).name +
+                        "' near t = " + format_time(t_) + ": " + e.what();
     }
     if (integrator_) integrator_->accumulate_statistics(result_.statistics);
     record(SampleKind::kFinal);
@@ -191,9 +191,9 @@ class Run {
       double reached = t_;
       const int flag = integrator_->step(stop, reached);
       if (++steps > options_.max_steps) {
-        throw RunStop{RunStatus::kSolverFailure, "more than max_steps = " + std::to_string(options_.max_steps) +
-                                                     " solver steps; raise max_steps or check the model near t = " +
-                                                     format_time(reached)};
+        throw RunStop{RunStatus::kSolverFailure,
+                      "more than max_steps = " + std::to_string(options_.max_steps) +
+                          " solver steps; raise max_steps or check the model near t = " + format_time(reached)};
       }
       emit_outputs(reached);
       t_ = reached;
@@ -244,7 +244,9 @@ class Run {
           auto it = crossed.lower_bound({e, 0});
           return it != crossed.end() && it->first == e;
         },
-        [&](EdgeId e, std::size_t k) { return crossed.count({e, k}) > 0; });
+        [&](EdgeId e, std::size_t k) {
+          return crossed.count({e, k}) > 0;
+        });
     if (!chosen) {
       if (invariant_exit) throw_invariant_violation("left");
       return;  // a conjunct crossed but its guard does not hold: keep integrating
@@ -363,8 +365,8 @@ class Run {
     try {
       post = edge.reset ? edge.reset(t_, x_, d_) : x_;
     } catch (const std::exception& ex) {
-      throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) + " threw at t = " +
-                                                format_time(t_) + ": " + ex.what()};
+      throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) +
+                                                " threw at t = " + format_time(t_) + ": " + ex.what()};
     }
     if (post.size() != to.dimension) {
       throw RunStop{RunStatus::kResetError, "reset of edge " + automaton_.describe_edge(e) + " returned " +
@@ -463,9 +465,9 @@ class Run {
 
   [[noreturn]] void throw_invariant_violation(const std::string& how) {
     const Location& loc = automaton_.location(location_);
-    throw RunStop{RunStatus::kInvariantViolation,
-                  "location '" + loc.name + "' " + how + " its invariant '" + loc.invariant.describe() +
-                      "' at t = " + format_time(t_) + " with no enabled edge; state " + format_state(x_)};
+    throw RunStop{RunStatus::kInvariantViolation, "location '" + loc.name + "' " + how + " its invariant '" +
+                                                      loc.invariant.describe() + "' at t = " + format_time(t_) +
+                                                      " with no enabled edge; state " + format_state(x_)};
   }
 
   void restart_solver(bool shift_near_zero_roots) {
@@ -498,7 +500,8 @@ class Run {
     const FlowFunction& flow = loc.flow;
     auto rhs = [this, &flow](double t, ConstStateRef x, StateRef xdot) { flow(t, x, d_, xdot); };
     auto roots = [this, &layout](double t, ConstStateRef x, std::span<double> values) {
-      for (std::size_t i = 0; i < layout.entries.size(); ++i) values[i] = root_value(layout.entries[i], t, x) - offsets_[i];
+      for (std::size_t i = 0; i < layout.entries.size(); ++i)
+        values[i] = root_value(layout.entries[i], t, x) - offsets_[i];
     };
     integrator_->restart(t_, x_, rhs, roots, layout.directions);
   }

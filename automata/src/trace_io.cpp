@@ -14,11 +14,16 @@ namespace {
 
 std::string_view kind_name(SampleKind kind) {
   switch (kind) {
-    case SampleKind::kOutput: return "output";
-    case SampleKind::kPreJump: return "pre_jump";
-    case SampleKind::kPostJump: return "post_jump";
-    case SampleKind::kInitial: return "initial";
-    case SampleKind::kFinal: return "final";
+    case SampleKind::kOutput:
+      return "output";
+    case SampleKind::kPreJump:
+      return "pre_jump";
+    case SampleKind::kPostJump:
+      return "post_jump";
+    case SampleKind::kInitial:
+      return "initial";
+    case SampleKind::kFinal:
+      return "final";
   }
   return "output";
 }

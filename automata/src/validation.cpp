@@ -18,8 +18,8 @@ std::string edge_culprit(const EdgeSpec& e) {
   return "edge '" + e.edge.label + "' (" + e.source + " → " + e.target + ")";
 }
 
-void check_predicate_arity(const Predicate& p, int dimension, const std::string& what,
-                           const std::string& culprit, std::vector<ValidationProblem>& out) {
+void check_predicate_arity(const Predicate& p, int dimension, const std::string& what, const std::string& culprit,
+                           std::vector<ValidationProblem>& out) {
   if (p.arity() && *p.arity() != dimension) {
     out.push_back({culprit, what + " '" + p.describe() + "' is written for states of dimension " +
                                 std::to_string(*p.arity()) + " but the location has dimension " +
@@ -75,7 +75,8 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
   if (!spec.initial_location) {
     out.push_back({"automaton '" + spec.name + "'", "has no initial location; call initial(location, x0)"});
   } else if (const Location* init = lookup(*spec.initial_location); init == nullptr) {
-    out.push_back({"initial location '" + *spec.initial_location + "'", "is unknown; known locations: " + known_names()});
+    out.push_back(
+        {"initial location '" + *spec.initial_location + "'", "is unknown; known locations: " + known_names()});
   } else if (init->dimension > 0 && spec.initial_state.size() != init->dimension) {
     out.push_back({"initial state", "has " + std::to_string(spec.initial_state.size()) + " components but location '" +
                                         init->name + "' has dimension " + std::to_string(init->dimension)});
@@ -85,15 +86,17 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     const std::string culprit = edge_culprit(e);
     const Location* src = lookup(e.source);
     const Location* dst = lookup(e.target);
-    if (src == nullptr) out.push_back({culprit, "source location '" + e.source + "' is unknown; known: " + known_names()});
-    if (dst == nullptr) out.push_back({culprit, "target location '" + e.target + "' is unknown; known: " + known_names()});
+    if (src == nullptr)
+      out.push_back({culprit, "source location '" + e.source + "' is unknown; known: " + known_names()});
+    if (dst == nullptr)
+      out.push_back({culprit, "target location '" + e.target + "' is unknown; known: " + known_names()});
     if (src == nullptr || dst == nullptr || src->dimension <= 0 || dst->dimension <= 0) continue;
     check_predicate_arity(e.edge.guard, src->dimension, "guard", culprit, out);
     if (!e.edge.reset) {
       if (src->dimension != dst->dimension) {
         out.push_back({culprit, "has no reset but goes from dimension " + std::to_string(src->dimension) +
-                                    " to dimension " + std::to_string(dst->dimension) +
-                                    "; give it a reset returning " + std::to_string(dst->dimension) + " components"});
+                                    " to dimension " + std::to_string(dst->dimension) + "; give it a reset returning " +
+                                    std::to_string(dst->dimension) + " components"});
       }
       continue;
     }

@@ -15,18 +15,16 @@ Predicate Predicate::at_least_zero(std::string name, ScalarFunction g, CrossingD
 
 Predicate Predicate::component_at_least(std::string name, int index, double threshold) {
   if (index < 0) throw std::invalid_argument("component_at_least: index must be ≥ 0, got " + std::to_string(index));
-  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef x) {
-    return x[index] - threshold;
-  });
+  Predicate p =
+      at_least_zero(std::move(name), [index, threshold](double, ConstStateRef x) { return x[index] - threshold; });
   p.minimum_dimension_ = index + 1;
   return p;
 }
 
 Predicate Predicate::component_at_most(std::string name, int index, double threshold) {
   if (index < 0) throw std::invalid_argument("component_at_most: index must be ≥ 0, got " + std::to_string(index));
-  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef x) {
-    return threshold - x[index];
-  });
+  Predicate p =
+      at_least_zero(std::move(name), [index, threshold](double, ConstStateRef x) { return threshold - x[index]; });
   p.minimum_dimension_ = index + 1;
   return p;
 }
@@ -39,8 +37,7 @@ Predicate& Predicate::require(std::string name, ScalarFunction g, CrossingDirect
 
 Predicate& Predicate::with_arity(int dimension) {
   if (dimension <= 0) {
-    throw std::invalid_argument("Predicate::with_arity: dimension must be positive, got " +
-                                std::to_string(dimension));
+    throw std::invalid_argument("Predicate::with_arity: dimension must be positive, got " + std::to_string(dimension));
   }
   arity_ = dimension;
   return *this;

@@ -143,8 +143,8 @@ TEST(Validation, RejectsInvariantOfTheWrongArity) {
 
 TEST(Validation, ReportsEveryProblemAtOnce) {
   AutomatonBuilder b("broken");
-  b.location("a");                    // no states, no flow
-  b.edge("a", "z");                   // unknown target
+  b.location("a");                                                      // no states, no flow
+  b.edge("a", "z");                                                     // unknown target
   b.every("tick", 0.0, [](double, LocationId, StateRef, StateRef) {});  // zero period
   const auto problems = b.problems();
   EXPECT_GE(problems.size(), 5u);

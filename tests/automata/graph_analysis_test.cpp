@@ -7,8 +7,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <rapidcheck/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "trady/automata/builder.hpp"
 #include "trady/automata/graph_analysis.hpp"
@@ -268,8 +268,8 @@ RC_GTEST_PROP(GraphAnalysisProperty, AnalysesAreConsistentOnRandomGraphs, ()) {
   const int edge_count = *rc::gen::inRange(0, 17);
   std::vector<TestEdge> edges;
   for (int k = 0; k < edge_count; ++k) {
-    edges.push_back({*rc::gen::inRange(0, n), *rc::gen::inRange(0, n), *rc::gen::arbitrary<bool>(),
-                     *rc::gen::arbitrary<bool>()});
+    edges.push_back(
+        {*rc::gen::inRange(0, n), *rc::gen::inRange(0, n), *rc::gen::arbitrary<bool>(), *rc::gen::arbitrary<bool>()});
   }
   const int initial = *rc::gen::inRange(0, n);
   const auto terminal = *rc::gen::container<std::vector<int>>(rc::gen::inRange(0, n));

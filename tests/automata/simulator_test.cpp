@@ -40,7 +40,7 @@ TEST(Simulator, GuardFiresWhenTheLastConjunctBecomesTrue) {
   b.location("a").states({"x", "y"}).flow([](double, ConstStateRef, StateRef xdot) { xdot << 1.0, 0.5; });
   b.location("b").states({"x", "y"}).flow(unit_speed).terminal();
   b.edge("a", "b").on("both").when(Predicate::component_at_least("x ≥ 1", 0, 1.0) &&
-                                    Predicate::component_at_least("y ≥ 1", 1, 1.0));
+                                   Predicate::component_at_least("y ≥ 1", 1, 1.0));
   b.initial("a", zero(2));
   const SimulationResult r = Simulator(b.build(), short_run(5.0)).run();
   ASSERT_EQ(r.events.size(), 1u);
@@ -147,7 +147,8 @@ TEST(Simulator, TimeEventsAreHitExactly) {
   std::vector<double> ticks;
   AutomatonBuilder b("clock");
   b.location("a").states({"x"}).flow(unit_speed);
-  b.every("tick", 0.1, [&ticks](double t, LocationId, StateRef, StateRef) { ticks.push_back(t); }, 0.05);
+  b.every(
+      "tick", 0.1, [&ticks](double t, LocationId, StateRef, StateRef) { ticks.push_back(t); }, 0.05);
   b.initial("a", zero(1));
   const SimulationResult r = Simulator(b.build(), short_run(1.0)).run();
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
@@ -187,10 +188,13 @@ TEST(Simulator, ExceptionsInFlowsStopTheRunWithAModelError) {
 TEST(Simulator, ResetErrorsAreReportedWithTheEdge) {
   AutomatonBuilder b("bad_reset");
   b.location("a").states({"x"}).flow(unit_speed);
-  b.edge("a", "a").on("explode").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).reset([](double, ConstStateRef x) {
-    if (x[0] > 0.5) throw std::domain_error("cannot reset beyond 0.5");
-    return StateVector(x);
-  });
+  b.edge("a", "a")
+      .on("explode")
+      .when(Predicate::component_at_least("x ≥ 1", 0, 1.0))
+      .reset([](double, ConstStateRef x) {
+        if (x[0] > 0.5) throw std::domain_error("cannot reset beyond 0.5");
+        return StateVector(x);
+      });
   b.initial("a", zero(1));
   const SimulationResult r = Simulator(b.build(), short_run(2.0)).run();
   ASSERT_EQ(r.status, RunStatus::kResetError);

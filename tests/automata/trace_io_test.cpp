@@ -74,7 +74,8 @@ TEST(TraceIo, JsonCarriesStatusEventsAndStatistics) {
 TEST(TraceIo, WritesTheThreeFiles) {
   const HybridAutomaton h = merging_like();
   const SimulationResult r = run(h);
-  const auto dir = std::filesystem::temp_directory_path() / ("trady_trace_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("trady_trace_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   std::filesystem::remove_all(dir);
   write_result_files((dir / "nested").string(), h, r);
   for (const char* name : {"trace.csv", "events.csv", "result.json"}) {

@@ -44,10 +44,9 @@ RC_GTEST_PROP(ClosedFormProperty, BouncingBallEventTimes, ()) {
   o.absolute_tolerance = rtol * 1e-2;
   o.integrator = integrator_of(adams);
   const SimulationResult r = Simulator(make_bouncing_ball(p), o).run();
-  RC_LOG() << std::setprecision(17) << "h0 " << p.initial_height_m << " e " << p.restitution << " g "
-           << p.gravity_mps2 << " rtol " << rtol << (adams ? " adams" : " bdf") << "; status "
-           << to_string(r.status) << " at t = " << r.final_time_s << " after " << r.events.size()
-           << " bounces; " << r.message;
+  RC_LOG() << std::setprecision(17) << "h0 " << p.initial_height_m << " e " << p.restitution << " g " << p.gravity_mps2
+           << " rtol " << rtol << (adams ? " adams" : " bdf") << "; status " << to_string(r.status)
+           << " at t = " << r.final_time_s << " after " << r.events.size() << " bounces; " << r.message;
 
   RC_ASSERT(r.status == RunStatus::kZeno);
   const int compared = 5;

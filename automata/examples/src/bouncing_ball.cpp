@@ -11,7 +11,8 @@ namespace {
 
 void check(const BouncingBallParameters& p) {
   if (!(p.initial_height_m > 0.0)) {
-    throw std::invalid_argument("bouncing ball: initial_height_m must be > 0, got " + std::to_string(p.initial_height_m));
+    throw std::invalid_argument("bouncing ball: initial_height_m must be > 0, got " +
+                                std::to_string(p.initial_height_m));
   }
   if (!(p.gravity_mps2 > 0.0)) {
     throw std::invalid_argument("bouncing ball: gravity_mps2 must be > 0, got " + std::to_string(p.gravity_mps2));
@@ -57,8 +58,8 @@ std::vector<double> bouncing_ball_bounce_times(const BouncingBallParameters& p, 
   double v = v_impact;
   for (int k = 0; k < count; ++k) {
     times.push_back(t);
-    v *= p.restitution;                 // rebound speed after bounce k+1
-    t += 2.0 * v / p.gravity_mps2;      // flight time up and down
+    v *= p.restitution;             // rebound speed after bounce k+1
+    t += 2.0 * v / p.gravity_mps2;  // flight time up and down
   }
   return times;
 }

@@ -23,10 +23,9 @@ HybridAutomaton make_merging_bodies(const MergingBodiesParameters& p) {
   AutomatonBuilder b("merging_bodies");
   b.location("separate")
       .states({"x1", "v1", "x2", "v2"})
-      .flow([](double, ConstStateRef x, StateRef xdot) {
-        xdot << x[1], 0.0, x[3], 0.0;
-      })
-      .invariant(Predicate::at_least_zero("x2 − x1 ≥ 0", [](double, ConstStateRef x) { return x[2] - x[0]; }).with_arity(4));
+      .flow([](double, ConstStateRef x, StateRef xdot) { xdot << x[1], 0.0, x[3], 0.0; })
+      .invariant(
+          Predicate::at_least_zero("x2 − x1 ≥ 0", [](double, ConstStateRef x) { return x[2] - x[0]; }).with_arity(4));
   b.location("merged")
       .states({"x", "v"})
       .flow([](double, ConstStateRef x, StateRef xdot) { xdot << x[1], 0.0; })
@@ -41,7 +40,8 @@ HybridAutomaton make_merging_bodies(const MergingBodiesParameters& p) {
         return y;
       })
       .action("latch");
-  b.initial("separate", (StateVector(4) << p.position_1_m, p.velocity_1_mps, p.position_2_m, p.velocity_2_mps).finished());
+  b.initial("separate",
+            (StateVector(4) << p.position_1_m, p.velocity_1_mps, p.position_2_m, p.velocity_2_mps).finished());
   return b.build();
 }
 

@@ -38,7 +38,10 @@ HybridAutomaton make_thermostat(const ThermostatParameters& p) {
       .flow([a, h](double, ConstStateRef x, StateRef xdot) { xdot[0] = h - a * x[0]; })
       .invariant(Predicate::component_at_most("x ≤ high", 0, p.high_threshold));
   b.edge("off", "on").on("heat").when(Predicate::component_at_most("x ≤ low", 0, p.low_threshold)).action("heater_on");
-  b.edge("on", "off").on("rest").when(Predicate::component_at_least("x ≥ high", 0, p.high_threshold)).action("heater_off");
+  b.edge("on", "off")
+      .on("rest")
+      .when(Predicate::component_at_least("x ≥ high", 0, p.high_threshold))
+      .action("heater_off");
   b.initial("off", (StateVector(1) << p.initial_temperature).finished());
   return b.build();
 }

@@ -28,10 +28,10 @@ using ResetFunction = std::function<StateVector(double t, ConstStateRef x, State
 /// the highest priority wins.
 struct Edge {
   EdgeId id = 0;
-  std::string label;      ///< event name, e.g. "bounce"
-  Predicate guard;        ///< default: true
-  ResetFunction reset;    ///< default: identity
-  int priority = 0;       ///< larger wins
+  std::string label;    ///< event name, e.g. "bounce"
+  Predicate guard;      ///< default: true
+  ResetFunction reset;  ///< default: identity
+  int priority = 0;     ///< larger wins
   bool urgent = false;
   std::vector<std::string> actions;  ///< discrete actions emitted when the edge fires
 };

@@ -13,8 +13,8 @@ namespace trady {
 struct ExecutionContext {
   double time_s = 0.0;
   LocationId location = 0;
-  StateVector state;     ///< dim n(location)
-  StateVector discrete;  ///< the automaton's discrete variables
+  StateVector state;       ///< dim n(location)
+  StateVector discrete;    ///< the automaton's discrete variables
   std::mt19937_64 random;  ///< the run's own random stream (seeded, never global)
   std::uint64_t seed = 0;
 

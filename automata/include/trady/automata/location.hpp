@@ -25,9 +25,9 @@ struct Location {
   int dimension = 0;                     ///< n(ℓ) ≥ 1
   std::vector<std::string> state_names;  ///< one per component (defaults x0, x1, …)
   FlowFunction flow;
-  Predicate invariant;                   ///< must hold while in the location (default: true)
+  Predicate invariant;                     ///< must hold while in the location (default: true)
   std::vector<std::string> entry_actions;  ///< discrete actions emitted on entry (HAL maps them)
-  bool terminal = false;                 ///< a deliberate end: not reported as a deadlock
+  bool terminal = false;                   ///< a deliberate end: not reported as a deadlock
 };
 
 }  // namespace trady

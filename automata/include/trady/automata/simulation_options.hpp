@@ -27,7 +27,7 @@ struct ZenoOptions {
   double window_s = 0.02;
   int max_jumps = 20;
   int geometric_jumps = 8;
-  double accumulation_horizon_s = 1e-3;
+  double accumulation_horizon_s = 2.5e-4;
 };
 
 struct SimulationOptions {
@@ -36,7 +36,7 @@ struct SimulationOptions {
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
   Integrator integrator = Integrator::kBdf;
-  double max_step_s = 0.0;  ///< 0: no limit
+  double max_step_s = 0.0;      ///< 0: no limit
   long max_steps = 10'000'000;  ///< over the whole run; exceeded → status kSolverFailure
 
   /// Samples of the trace every output_period_s from CVODE's dense output (0: events only).

@@ -70,7 +70,7 @@ std::string_view to_string(RunStatus status);
 struct ZenoReport {
   double accumulation_time_estimate_s = 0.0;  ///< geometric extrapolation of the jump intervals
   int jumps_in_window = 0;
-  std::vector<std::string> edges_involved;  ///< "label (from → to)" of the jumps in the window
+  std::vector<std::string> edges_involved;   ///< "label (from → to)" of the jumps in the window
   std::vector<std::string> guards_involved;  ///< the guards of those edges
 };
 

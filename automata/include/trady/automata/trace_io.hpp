@@ -18,7 +18,6 @@ std::string result_to_json(const HybridAutomaton& automaton, const SimulationRes
 
 /// Writes trace.csv, events.csv and result.json into `directory` (created if missing).
 /// @throws std::runtime_error naming the file that could not be written.
-void write_result_files(const std::string& directory, const HybridAutomaton& automaton,
-                        const SimulationResult& result);
+void write_result_files(const std::string& directory, const HybridAutomaton& automaton, const SimulationResult& result);
 
 }  // namespace trady

@@ -16,9 +16,12 @@ enum class CrossingDirection {
 /// The CVODE root-direction code (+1, −1, 0) of a direction.
 constexpr int cvode_root_direction(CrossingDirection direction) {
   switch (direction) {
-    case CrossingDirection::kRising: return 1;
-    case CrossingDirection::kFalling: return -1;
-    case CrossingDirection::kEither: return 0;
+    case CrossingDirection::kRising:
+      return 1;
+    case CrossingDirection::kFalling:
+      return -1;
+    case CrossingDirection::kEither:
+      return 0;
   }
   return 0;
 }
@@ -26,9 +29,12 @@ constexpr int cvode_root_direction(CrossingDirection direction) {
 /// "rising", "falling" or "either".
 constexpr std::string_view to_string(CrossingDirection direction) {
   switch (direction) {
-    case CrossingDirection::kRising: return "rising";
-    case CrossingDirection::kFalling: return "falling";
-    case CrossingDirection::kEither: return "either";
+    case CrossingDirection::kRising:
+      return "rising";
+    case CrossingDirection::kFalling:
+      return "falling";
+    case CrossingDirection::kEither:
+      return "either";
   }
   return "either";
 }

@@ -42,8 +42,7 @@ class Predicate {
   static Predicate component_at_most(std::string name, int index, double threshold);
 
   /// Adds a conjunct "g ≥ 0" and returns *this for chaining.
-  Predicate& require(std::string name, ScalarFunction g,
-                     CrossingDirection direction = CrossingDirection::kRising);
+  Predicate& require(std::string name, ScalarFunction g, CrossingDirection direction = CrossingDirection::kRising);
   /// Declares the exact state dimension this predicate is written for (its arity); validation
   /// rejects it on a location of another dimension.
   Predicate& with_arity(int dimension);

@@ -11,7 +11,7 @@ struct MergingBodiesParameters {
   double mass_2_kg = 2.0;
   double position_1_m = 0.0;
   double velocity_1_mps = 1.5;
-  double position_2_m = 4.0;  ///< must be > position_1_m
+  double position_2_m = 4.0;     ///< must be > position_1_m
   double velocity_2_mps = -0.5;  ///< must be < velocity_1_mps (they approach)
 };
 
