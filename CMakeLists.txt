@@ -31,6 +31,8 @@ if(TRADY_BUILD_TESTS)
 endif()
 
 add_subdirectory(guards)
+add_subdirectory(dynamics)
+add_subdirectory(controllers)
 add_subdirectory(automata)
 add_subdirectory(automata/examples)
 if(TRADY_BUILD_APPS)

@@ -11,6 +11,8 @@ function(trady_add_test name)
 endfunction()
 
 add_subdirectory(guards)
+add_subdirectory(dynamics)
+add_subdirectory(controllers)
 add_subdirectory(automata)
 add_subdirectory(examples)
 if(TRADY_BUILD_APPS)
