@@ -250,11 +250,15 @@ Rk4Outcome run_rk4(const Model& model, const Vec<Model::kDim>& x0, int mode0, do
                    int min_events, Crossing crossing) {
   constexpr int n = Model::kDim;
   Rk4Outcome out;
+  // Counters are locals, copied into `out` at the end, so the loop keeps them in registers.
+  long rhs_evaluations = 0;
+  long steps = 0;
+  long guard_calls = 0;
   int mode = mode0;
   auto f = [&](const Vec<n>& x) {
     Vec<n> xdot;
     model.flow(mode, x, xdot);
-    ++out.rhs_evaluations;
+    ++rhs_evaluations;
     return xdot;
   };
   Vec<n> x = x0;
@@ -262,20 +266,20 @@ Rk4Outcome run_rk4(const Model& model, const Vec<Model::kDim>& x0, int mode0, do
   double segment_start = 0.0;  // t = segment_start + k·dt within a segment (no drift from summing dt)
   long k = 0;
   double g_old = model.guard(mode, x);
-  ++out.guard_calls;
+  ++guard_calls;
   const long step_cap = static_cast<long>(std::ceil(4.0 * end_time_s / dt)) + 1000;
-  while ((t < end_time_s || static_cast<int>(out.event_times.size()) < min_events) && out.steps < step_cap) {
+  while ((t < end_time_s || static_cast<int>(out.event_times.size()) < min_events) && steps < step_cap) {
     const Vec<n> k1 = f(x);
     const Vec<n> k2 = f(axpy<n>(x, 0.5 * dt, k1));
     const Vec<n> k3 = f(axpy<n>(x, 0.5 * dt, k2));
     const Vec<n> k4 = f(axpy<n>(x, dt, k3));
     Vec<n> x_new;
     for (int i = 0; i < n; ++i) x_new[i] = x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    ++out.steps;
+    ++steps;
     ++k;
     const double t_new = segment_start + static_cast<double>(k) * dt;
     const double g_new = model.guard(mode, x_new);
-    ++out.guard_calls;
+    ++guard_calls;
     if (g_old < 0.0 && g_new >= 0.0 && model.side_condition(mode, x_new)) {
       double t_event = t_new;
       Vec<n> x_event = x_new;
@@ -290,13 +294,16 @@ Rk4Outcome run_rk4(const Model& model, const Vec<Model::kDim>& x0, int mode0, do
       segment_start = t_event;
       k = 0;
       g_old = model.guard(mode, x);
-      ++out.guard_calls;
+      ++guard_calls;
     } else {
       x = x_new;
       t = t_new;
       g_old = g_new;
     }
   }
+  out.rhs_evaluations = rhs_evaluations;
+  out.steps = steps;
+  out.guard_calls = guard_calls;
   return out;
 }
 
