@@ -117,6 +117,15 @@ AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, Tim
   return *this;
 }
 
+AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, SimpleTimeEventAction action,
+                                          double phase_s) {
+  TimeEventAction wrapped;
+  if (action) {
+    wrapped = [f = std::move(action)](Tick& tick) { f(tick.time_s, tick.location, tick.state, tick.discrete); };
+  }
+  return every(std::move(name), period_s, std::move(wrapped), phase_s);
+}
+
 AutomatonSpec AutomatonBuilder::spec() const {
   AutomatonSpec s;
   s.name = name_;

@@ -290,7 +290,8 @@ class Run {
     const auto& events = automaton_.time_events();
     for (std::size_t i = 0; i < events.size(); ++i) {
       if (event_next_[i] != t) continue;
-      events[i].action(t, location_, x_, d_);
+      Tick tick{t, location_, x_, d_, context_.random};
+      events[i].action(tick);
       if (x_.size() != automaton_.location(location_).dimension) {
         throw RunStop{RunStatus::kModelError, "time event '" + events[i].name + "' changed the state dimension"};
       }

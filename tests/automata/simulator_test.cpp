@@ -276,3 +276,31 @@ TEST(Simulator, SolverFailureIsReportedNotThrown) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+TEST(Simulator, TimeEventsDrawFromTheRunsOwnSeededStream) {
+  // A random walk kicked at every tick: the same seed gives the same run, another seed another.
+  AutomatonBuilder b("random_walk");
+  b.location("a").states({"x"}).flow([](double, ConstStateRef, StateRef xdot) { xdot[0] = 0.0; });
+  b.every("kick", 0.1, [](Tick& tick) {
+    std::normal_distribution<double> kick(0.0, 1.0);
+    tick.state[0] += kick(tick.random);
+  });
+  b.initial("a", StateVector::Zero(1));
+  const HybridAutomaton h = b.build();
+  SimulationOptions o;
+  o.end_time_s = 1.0;
+  o.output_period_s = 0.0;
+  const Simulator sim(h, o);
+  auto final_x = [&](std::uint64_t seed) {
+    ExecutionContext c = ExecutionContext::initial(h, seed);
+    return sim.run(c).final_state[0];
+  };
+  EXPECT_EQ(final_x(42), final_x(42));
+  EXPECT_NE(final_x(42), final_x(43));
+}
+
+}  // namespace
+}  // namespace trady

@@ -72,7 +72,9 @@ class AutomatonBuilder {
   EdgeBuilder edge(std::string source, std::string target);
   AutomatonBuilder& initial(std::string location, StateVector x0);
   AutomatonBuilder& discrete(std::vector<std::string> names, StateVector initial_values);
+  /// A periodic time event at phase_s + k·period_s.
   AutomatonBuilder& every(std::string name, double period_s, TimeEventAction action, double phase_s = 0.0);
+  AutomatonBuilder& every(std::string name, double period_s, SimpleTimeEventAction action, double phase_s = 0.0);
 
   /// The description collected so far.
   [[nodiscard]] AutomatonSpec spec() const;

@@ -2,6 +2,7 @@
 // Periodic time events: sampled controllers and other clocked updates.
 
 #include <functional>
+#include <random>
 #include <string>
 
 #include "trady/automata/location.hpp"
@@ -9,8 +10,19 @@
 
 namespace trady {
 
-/// Updates state and discrete variables in place at a tick; `location` is the current location.
-using TimeEventAction = std::function<void(double t, LocationId location, StateRef x, StateRef discrete)>;
+/// What a time event sees at its tick: it may change the state (same dimension) and the discrete
+/// variables in place, and draw from the run's own random stream (seeded per run, never global).
+struct Tick {
+  double time_s;
+  LocationId location;  ///< the current location
+  StateRef state;       ///< dim n(location)
+  StateRef discrete;
+  std::mt19937_64& random;
+};
+
+using TimeEventAction = std::function<void(Tick& tick)>;
+/// The common case that needs neither the location's random stream nor a Tick.
+using SimpleTimeEventAction = std::function<void(double t, LocationId location, StateRef x, StateRef discrete)>;
 
 /// An event at t = phase + k·period, k = 0, 1, … (hit exactly with CVODE's stop time).
 struct TimeEvent {
