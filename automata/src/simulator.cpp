@@ -288,6 +288,7 @@ class Run {
       sample_next_ = sample_origin_ + static_cast<double>(++sample_index_) * options_.sample_period_s;
     }
     const auto& events = automaton_.time_events();
+    bool ran_event = false;
     for (std::size_t i = 0; i < events.size(); ++i) {
       if (event_next_[i] != t) continue;
       Tick tick{t, location_, x_, d_, context_.random};
@@ -297,6 +298,13 @@ class Run {
       }
       ++result_.statistics.time_events;
       event_next_[i] = events[i].phase_s + static_cast<double>(++event_index_[i]) * events[i].period_s;
+      ran_event = true;
+    }
+    if (ran_event) {
+      // A time event may have made an urgent guard true (or left the invariant): settle now.
+      const std::size_t jumps_before = result_.events.size();
+      settle();
+      jumped = jumped || result_.events.size() > jumps_before;
     }
     return jumped;
   }

@@ -304,3 +304,27 @@ TEST(Simulator, TimeEventsDrawFromTheRunsOwnSeededStream) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+TEST(Simulator, AnUrgentEdgeMadeTrueByATimeEventFiresAtThatTick) {
+  // A counter d incremented every 0.25 s; the urgent edge "done" requires d ≥ 3 (a state copy).
+  AutomatonBuilder b("counter");
+  b.location("counting").states({"c"}).flow([](double, ConstStateRef, StateRef xdot) { xdot[0] = 0.0; });
+  b.location("done").states({"c"}).flow([](double, ConstStateRef, StateRef xdot) { xdot[0] = 0.0; }).terminal();
+  b.edge("counting", "done").on("enough").urgent().when(Predicate::component_at_least("c ≥ 3", 0, 3.0));
+  b.every(
+      "count", 0.25, [](double, LocationId, StateRef x, StateRef) { x[0] += 1.0; }, 0.25);
+  b.initial("counting", StateVector::Zero(1));
+  SimulationOptions o;
+  o.end_time_s = 2.0;
+  o.output_period_s = 0.0;
+  const SimulationResult r = Simulator(b.build(), o).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].time_s, 0.75);
+}
+
+}  // namespace
+}  // namespace trady

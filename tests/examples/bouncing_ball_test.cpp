@@ -64,10 +64,10 @@ TEST(BouncingBall, EveryJumpHappensWhereItsGuardHolds) {
   }
 }
 
-TEST(BouncingBall, AdamsAlsoMatchesTheClosedForm) {
+TEST(BouncingBall, BdfAlsoMatchesTheClosedForm) {
   const BouncingBallParameters p;
   SimulationOptions options = bouncing_ball_options(p);
-  options.integrator = Integrator::kAdams;
+  options.integrator = Integrator::kBdf;
   const SimulationResult result = Simulator(make_bouncing_ball(p), options).run();
   const auto expected = bouncing_ball_bounce_times(p, 10);
   ASSERT_GE(result.events.size(), 10u);

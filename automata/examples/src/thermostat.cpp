@@ -65,7 +65,7 @@ SimulationOptions thermostat_options(const ThermostatParameters& p) {
   SimulationOptions o;
   const auto times = thermostat_switch_times(p, 21);
   o.end_time_s = times.back() + 1.0;
-  // Non-stiff: Adams is the right method and is about 5× more accurate than BDF here at equal rtol.
+  // Non-stiff: Adams is the right method; 3–10× more accurate than BDF here at equal rtol (bench).
   o.integrator = Integrator::kAdams;
   o.relative_tolerance = 1e-10;
   o.absolute_tolerance = 1e-12;

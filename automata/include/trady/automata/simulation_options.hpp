@@ -8,7 +8,7 @@ namespace trady {
 /// CVODE's linear multistep method.
 enum class Integrator {
   kBdf,    ///< backward differentiation formulas with Newton iteration and a dense linear solver
-  kAdams,  ///< Adams–Moulton with fixed-point iteration (non-stiff problems)
+  kAdams,  ///< Adams–Moulton (non-stiff problems), also with Newton iteration and the dense solver
 };
 
 /// How guards are evaluated.

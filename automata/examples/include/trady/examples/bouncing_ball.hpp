@@ -23,7 +23,7 @@ HybridAutomaton make_bouncing_ball(const BouncingBallParameters& parameters = {}
 std::vector<double> bouncing_ball_bounce_times(const BouncingBallParameters& parameters, int count);
 /// Closed form: t_∞ = t_1 (1 + e) / (1 − e) (12.8506… s for the defaults).
 double bouncing_ball_zeno_time(const BouncingBallParameters& parameters);
-/// Tolerances fit for the closed-form comparison (rtol 1e-10) and a run long enough to reach Zeno.
+/// Adams at rtol 1e-10 (fit for the closed-form comparison), long enough to reach Zeno.
 SimulationOptions bouncing_ball_options(const BouncingBallParameters& parameters = {});
 
 }  // namespace trady::examples
