@@ -126,6 +126,11 @@ AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, Sim
   return every(std::move(name), period_s, std::move(wrapped), phase_s);
 }
 
+AutomatonBuilder& AutomatonBuilder::abstract_state(std::function<std::any()> factory) {
+  abstract_state_factory_ = std::move(factory);
+  return *this;
+}
+
 AutomatonSpec AutomatonBuilder::spec() const {
   AutomatonSpec s;
   s.name = name_;
@@ -136,6 +141,7 @@ AutomatonSpec AutomatonBuilder::spec() const {
   s.discrete_names = discrete_names_;
   s.initial_discrete = initial_discrete_;
   s.time_events = time_events_;
+  s.abstract_state_factory = abstract_state_factory_;
   return s;
 }
 

@@ -10,6 +10,7 @@ ExecutionContext ExecutionContext::initial(const HybridAutomaton& automaton, std
   c.discrete = automaton.initial_discrete();
   c.random.seed(seed);
   c.seed = seed;
+  c.abstract_state = automaton.make_abstract_state();
   return c;
 }
 

@@ -38,6 +38,7 @@ HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
   h.discrete_names_ = std::move(spec.discrete_names);
   h.initial_discrete_ = std::move(spec.initial_discrete);
   h.time_events_ = std::move(spec.time_events);
+  h.abstract_state_factory_ = std::move(spec.abstract_state_factory);
   return h;
 }
 

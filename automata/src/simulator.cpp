@@ -291,7 +291,7 @@ class Run {
     bool ran_event = false;
     for (std::size_t i = 0; i < events.size(); ++i) {
       if (event_next_[i] != t) continue;
-      Tick tick{t, location_, x_, d_, context_.random};
+      Tick tick{t, location_, x_, d_, context_.random, context_.abstract_state};
       events[i].action(tick);
       if (x_.size() != automaton_.location(location_).dimension) {
         throw RunStop{RunStatus::kModelError, "time event '" + events[i].name + "' changed the state dimension"};

@@ -328,3 +328,34 @@ TEST(Simulator, AnUrgentEdgeMadeTrueByATimeEventFiresAtThatTick) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+TEST(Simulator, EachRunGetsItsOwnAbstractState) {
+  // A controller memory (here a tick counter in a struct) lives in the run's context, not in the
+  // automaton: two runs of one automaton do not share it.
+  struct Memory {
+    int ticks = 0;
+  };
+  AutomatonBuilder b("memory");
+  b.location("a").states({"x"}).flow([](double, ConstStateRef, StateRef xdot) { xdot[0] = 0.0; });
+  b.abstract_state([] { return std::any(Memory{}); });
+  b.every("tick", 0.1, [](Tick& tick) {
+    auto& memory = std::any_cast<Memory&>(tick.abstract_state);
+    tick.state[0] = ++memory.ticks;
+  });
+  b.initial("a", StateVector::Zero(1));
+  const HybridAutomaton h = b.build();
+  SimulationOptions o;
+  o.end_time_s = 1.0;
+  o.output_period_s = 0.0;
+  ExecutionContext first = ExecutionContext::initial(h);
+  ExecutionContext second = ExecutionContext::initial(h);
+  EXPECT_EQ(Simulator(h, o).run(first).final_state[0], 10.0);
+  EXPECT_EQ(Simulator(h, o).run(second).final_state[0], 10.0);
+  EXPECT_EQ(std::any_cast<Memory&>(first.abstract_state).ticks, 10);
+}
+
+}  // namespace
+}  // namespace trady

@@ -1,6 +1,8 @@
 #pragma once
 // The plain description of a hybrid automaton before validation: locations and edges by name.
 
+#include <any>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,8 @@ struct AutomatonSpec {
   std::vector<std::string> discrete_names;
   StateVector initial_discrete;
   std::vector<TimeEvent> time_events;
+  /// Makes a run's initial abstract state (see ExecutionContext::abstract_state); may be empty.
+  std::function<std::any()> abstract_state_factory;
 };
 
 }  // namespace trady

@@ -9,6 +9,7 @@
 //   b.initial("off", x0);
 //   HybridAutomaton h = b.build();
 
+#include <any>
 #include <deque>
 #include <functional>
 #include <string>
@@ -72,6 +73,8 @@ class AutomatonBuilder {
   EdgeBuilder edge(std::string source, std::string target);
   AutomatonBuilder& initial(std::string location, StateVector x0);
   AutomatonBuilder& discrete(std::vector<std::string> names, StateVector initial_values);
+  /// How each run makes its initial abstract state (ExecutionContext::abstract_state).
+  AutomatonBuilder& abstract_state(std::function<std::any()> factory);
   /// A periodic time event at phase_s + k·period_s.
   AutomatonBuilder& every(std::string name, double period_s, TimeEventAction action, double phase_s = 0.0);
   AutomatonBuilder& every(std::string name, double period_s, SimpleTimeEventAction action, double phase_s = 0.0);
@@ -93,6 +96,7 @@ class AutomatonBuilder {
   std::vector<std::string> discrete_names_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
+  std::function<std::any()> abstract_state_factory_;
 };
 
 }  // namespace trady

@@ -1,6 +1,8 @@
 #pragma once
 // The immutable hybrid automaton H = (Loc, X, Flow, Inv, Edge, Guard, Reset, Init).
 
+#include <any>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,6 +52,10 @@ class HybridAutomaton {
   [[nodiscard]] const std::vector<std::string>& discrete_names() const { return discrete_names_; }
   [[nodiscard]] const StateVector& initial_discrete() const { return initial_discrete_; }
   [[nodiscard]] const std::vector<TimeEvent>& time_events() const { return time_events_; }
+  /// A fresh abstract state for a run (empty std::any when the automaton declares none).
+  [[nodiscard]] std::any make_abstract_state() const {
+    return abstract_state_factory_ ? abstract_state_factory_() : std::any{};
+  }
   /// Largest location dimension (width of trace tables).
   [[nodiscard]] int max_dimension() const;
 
@@ -65,6 +71,7 @@ class HybridAutomaton {
   std::vector<std::string> discrete_names_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
+  std::function<std::any()> abstract_state_factory_;
 };
 
 }  // namespace trady

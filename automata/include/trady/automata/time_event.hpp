@@ -1,6 +1,7 @@
 #pragma once
 // Periodic time events: sampled controllers and other clocked updates.
 
+#include <any>
 #include <functional>
 #include <random>
 #include <string>
@@ -18,6 +19,7 @@ struct Tick {
   StateRef state;       ///< dim n(location)
   StateRef discrete;
   std::mt19937_64& random;
+  std::any& abstract_state;  ///< the run's abstract state (ExecutionContext::abstract_state)
 };
 
 using TimeEventAction = std::function<void(Tick& tick)>;
