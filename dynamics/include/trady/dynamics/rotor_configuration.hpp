@@ -19,7 +19,8 @@
 // published 0.64 and 2.8; the other balanced numbering gives 0.12 and ≈ 2.0), and with these spins
 // the counter torque changes the residual least (0.0080 N·m per N). Q_tran·1 then leans towards +x
 // by 0.041 rad about y (the paper's design target for constraint ∗5 is atan(1/9.81) ≈ 0.10 rad; no
-// rounding of the published angles reaches it). See docs/ and tests/dynamics for the numbers.
+// rounding of the published angles reaches it). The numbers are checked in
+// tests/dynamics/rotor_configuration_test.cpp.
 //
 // Spin and counter torque: s_i = +1 when the propeller's angular velocity points along +u_i
 // (counter-clockwise seen from above for an upright rotor). Rotor i then adds the reaction torque
@@ -117,6 +118,7 @@ class RotorConfiguration {
       CounterTorque counter_torque = CounterTorque::kOmit) const;
 
   /// The wrench of thrusts λ [N] (dim n), summed rotor by rotor (equation:force, equation:torque).
+  /// Unlike allocation(), it includes the counter torque by default: this is the physical wrench.
   /// Does not allocate; suitable for the simulator's right-hand side. Thrusts are not clipped.
   /// @pre thrusts_n.size() == size() (checked; throws std::invalid_argument otherwise).
   [[nodiscard]] Wrench wrench(const Eigen::Ref<const Eigen::VectorXd>& thrusts_n,

@@ -16,7 +16,7 @@ enum class StaticThrustMethod {
   kUniform,
   /// The least-norm solution of the 4×n linear system [Q_rot; ẑᵀ Q_tran] λ = (0, 0, 0, mg), then
   /// rescaled so that ‖Q_tran λ_s‖ = mg: torque-free by construction (equation:torquecondition2).
-  /// For n = 4 this λ_s is unique; for n > 4 it is the smallest-norm one.
+  /// For n = 4 this λ_s is unique; for n > 4 it is the smallest-norm solution of that system.
   kLeastNorm,
 };
 
