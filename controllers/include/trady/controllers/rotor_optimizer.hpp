@@ -27,6 +27,7 @@
 //   measured around (0, 0, m g) for both bodies.
 
 #include <array>
+#include <numbers>
 #include <string>
 
 #include <Eigen/Core>
@@ -129,8 +130,9 @@ struct RotorOptimizerOptions {
   double max_time_s = 0.0;      ///< wall-clock limit [s]; 0 = none (a limit makes runs irreproducible)
   /// Starting point (one member of ISRES's first population); the default is the middle of the bounds,
   /// α = π/4, β = 0, which favours no design.
-  RotorAngles initial_angles_rad = {Eigen::Vector2d(0.7853981633974483, 0.0), Eigen::Vector2d(0.7853981633974483, 0.0),
-                                    Eigen::Vector2d(0.7853981633974483, 0.0), Eigen::Vector2d(0.7853981633974483, 0.0)};
+  RotorAngles initial_angles_rad = {
+      Eigen::Vector2d(std::numbers::pi / 4.0, 0.0), Eigen::Vector2d(std::numbers::pi / 4.0, 0.0),
+      Eigen::Vector2d(std::numbers::pi / 4.0, 0.0), Eigen::Vector2d(std::numbers::pi / 4.0, 0.0)};
 };
 
 /// Result of optimize_rotor_design().
