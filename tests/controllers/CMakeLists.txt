@@ -1,1 +1,8 @@
-# placeholder: filled in by the tests/controllers work
+trady_add_test(controllers_test
+  SOURCES
+    seeded_rapidcheck.cpp
+    pid_test.cpp
+    riccati_test.cpp
+  LIBS trady::controllers)
+trady_add_test(feasible_wrench_test SOURCES feasible_wrench_test.cpp LIBS trady::controllers)
+trady_add_test(rotor_optimizer_test SOURCES rotor_optimizer_test.cpp LIBS trady::controllers)
