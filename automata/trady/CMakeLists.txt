@@ -1,0 +1,7 @@
+# The flagship TRADY robot, built from dynamics/, controllers/ and the automata core.
+trady_add_library(robot
+  SOURCES
+    src/flight_loop.cpp
+    src/flight_laws.cpp
+    src/flight_experiments.cpp
+  PUBLIC_DEPS trady::automata trady::dynamics trady::controllers)
