@@ -56,19 +56,25 @@ const UnderActuatedGains& validated(const UnderActuatedGains& gains) {
     throw std::invalid_argument(prefix + "max_target_tilt_rad must lie in (0, π/2), got " +
                                 std::to_string(gains.max_target_tilt_rad));
   }
+  if (!(gains.attitude_period_s >= 0.0) || !std::isfinite(gains.attitude_period_s)) {
+    throw std::invalid_argument(prefix + "attitude_period_s must be finite and ≥ 0 s (0: the position period)");
+  }
   if (!(gains.attitude_integral_limit_rad_s.array() > 0.0).all() || !gains.attitude_integral_limit_rad_s.allFinite()) {
     throw std::invalid_argument(prefix + "attitude_integral_limit_rad_s must be finite and > 0 on every axis");
   }
   return gains;
 }
 
-void require_finite(const EstimatedState& s, const UnderActuatedTarget& t) {
+void require_finite(const EstimatedState& s) {
   if (!s.position_m.allFinite() || !s.velocity_mps.allFinite() || !s.attitude.coeffs().allFinite() ||
       !s.body_rate_radps.allFinite() || !(s.attitude.norm() > 0.0)) {
     throw std::invalid_argument(
         "UnderActuatedController::update: the state estimate has a non-finite entry or a "
         "zero quaternion");
   }
+}
+
+void require_finite(const UnderActuatedTarget& t) {
   if (!t.position_m.allFinite() || !t.velocity_mps.allFinite() || !std::isfinite(t.yaw_rad)) {
     throw std::invalid_argument("UnderActuatedController::update: the target has a non-finite entry");
   }
@@ -79,7 +85,7 @@ void require_finite(const EstimatedState& s, const UnderActuatedTarget& t) {
 PidGains UnderActuatedGains::default_position_gains() {
   PidGains gains;
   gains.kp = Eigen::Vector3d(3.0, 3.0, 4.0);
-  gains.ki = Eigen::Vector3d(0.3, 0.3, 2.0);
+  gains.ki = Eigen::Vector3d(1.0, 1.0, 2.0);
   gains.kd = Eigen::Vector3d(2.5, 2.5, 3.0);
   gains.integral_limit = Eigen::Vector3d(2.0, 2.0, 2.0 * 9.81);
   return gains;
@@ -90,37 +96,60 @@ UnderActuatedController::UnderActuatedController(const UnderActuatedModel& model
     : model_(validated(model)),
       gains_(validated(gains)),
       position_pid_(gains.position, period_s),
-      lqi_(inertia_in_c(model), model.q_tran_c, model.q_rot_c, gains.attitude, gains.riccati) {}
+      lqi_(inertia_in_c(model), model.q_tran_c, model.q_rot_c, gains.attitude, gains.riccati),
+      attitude_period_s_(gains.attitude_period_s > 0.0 ? gains.attitude_period_s : period_s) {}
 
 UnderActuatedOutput UnderActuatedController::update(const EstimatedState& estimate, const UnderActuatedTarget& target) {
-  require_finite(estimate, target);
-  UnderActuatedOutput out;
-  const Eigen::Matrix3d rotation_wb = estimate.attitude.normalized().toRotationMatrix();
-  const Eigen::Matrix3d rotation_wc = rotation_wb * model_.rotation_c.transpose();
-  const Eigen::Vector3d rate_c = model_.rotation_c * estimate.body_rate_radps;
-  const Eigen::Vector3d attitude_c = roll_pitch_yaw(rotation_wc);
+  update_position(estimate, target);
+  return attitude_stage(estimate, period_s());
+}
+
+UnderActuatedOutput UnderActuatedController::update_attitude(const EstimatedState& estimate) {
+  require_finite(estimate);
+  return attitude_stage(estimate, attitude_period_s_);
+}
+
+UnderActuatedCommand UnderActuatedController::update_position(const EstimatedState& estimate,
+                                                              const UnderActuatedTarget& target) {
+  require_finite(estimate);
+  require_finite(target);
+  UnderActuatedCommand& cmd = command_;
+  const Eigen::Matrix3d rotation_wc = estimate.attitude.normalized().toRotationMatrix() * model_.rotation_c.transpose();
+  const double yaw_c = roll_pitch_yaw(rotation_wc).z();
 
   // 1. Position PID → desired force in {W} (equation:des_f).
   const Eigen::Vector3d position_error = target.position_m - estimate.position_m;
   const Eigen::Vector3d velocity_error = target.velocity_mps - estimate.velocity_mps;
-  out.desired_force_world_n = model_.mass_kg * Eigen::Vector3d(position_pid_.update(position_error, velocity_error));
+  cmd.desired_force_world_n = model_.mass_kg * Eigen::Vector3d(position_pid_.update(position_error, velocity_error));
 
   // 2. Target roll and pitch from the force in the heading frame (equation:theta, equation:phi).
   const Eigen::Vector3d f_heading =
-      Eigen::AngleAxisd(attitude_c.z(), Eigen::Vector3d::UnitZ()).inverse() * out.desired_force_world_n;
+      Eigen::AngleAxisd(yaw_c, Eigen::Vector3d::UnitZ()).inverse() * cmd.desired_force_world_n;
   const double tilt = gains_.max_target_tilt_rad;
   const double roll_target =
       std::clamp(std::atan2(-f_heading.y(), std::hypot(f_heading.x(), f_heading.z())), -tilt, tilt);
   const double pitch_target = std::clamp(std::atan2(f_heading.x(), f_heading.z()), -tilt, tilt);
-  out.target_roll_pitch_yaw_rad = Eigen::Vector3d(roll_target, pitch_target, wrap_angle(target.yaw_rad));
+  cmd.target_roll_pitch_yaw_rad = Eigen::Vector3d(roll_target, pitch_target, wrap_angle(target.yaw_rad));
 
   // 3. Collective force along the {C} z axis and its thrusts along λ_s (equation:lambda_z).
-  out.collective_force_n = rotation_wc.col(2).dot(out.desired_force_world_n);
-  out.collective_thrusts_n = (out.collective_force_n / (model_.mass_kg * model_.gravity_mps2)) * model_.static_thrust_n;
+  cmd.collective_force_n = rotation_wc.col(2).dot(cmd.desired_force_world_n);
+  cmd.collective_thrusts_n = (cmd.collective_force_n / (model_.mass_kg * model_.gravity_mps2)) * model_.static_thrust_n;
+  return cmd;
+}
+
+UnderActuatedOutput UnderActuatedController::attitude_stage(const EstimatedState& estimate, double step_s) {
+  UnderActuatedOutput out;
+  out.desired_force_world_n = command_.desired_force_world_n;
+  out.collective_force_n = command_.collective_force_n;
+  out.collective_thrusts_n = command_.collective_thrusts_n;
+  out.target_roll_pitch_yaw_rad = command_.target_roll_pitch_yaw_rad;
+
+  const Eigen::Matrix3d rotation_wc = estimate.attitude.normalized().toRotationMatrix() * model_.rotation_c.transpose();
+  const Eigen::Vector3d rate_c = model_.rotation_c * estimate.body_rate_radps;
 
   // 4. LQI attitude loop (equation:state_func).
-  const Eigen::Vector3d error = euler_error(out.target_roll_pitch_yaw_rad, attitude_c);
-  attitude_integral_ = (attitude_integral_ + error * period_s())
+  const Eigen::Vector3d error = euler_error(out.target_roll_pitch_yaw_rad, roll_pitch_yaw(rotation_wc));
+  attitude_integral_ = (attitude_integral_ + error * step_s)
                            .cwiseMax(-gains_.attitude_integral_limit_rad_s)
                            .cwiseMin(gains_.attitude_integral_limit_rad_s);
   LqiState& x = out.attitude_state;
@@ -144,6 +173,7 @@ UnderActuatedOutput UnderActuatedController::update(const EstimatedState& estima
 void UnderActuatedController::reset() {
   position_pid_.reset();
   attitude_integral_.setZero();
+  command_ = UnderActuatedCommand{};
 }
 
 void UnderActuatedController::set_attitude_integral(const Eigen::Vector3d& integral_rad_s) {

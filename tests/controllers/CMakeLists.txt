@@ -3,6 +3,8 @@ trady_add_test(controllers_test
     seeded_rapidcheck.cpp
     pid_test.cpp
     riccati_test.cpp
+    lqi_attitude_test.cpp
+    under_actuated_controller_test.cpp
   LIBS trady::controllers)
 trady_add_test(feasible_wrench_test SOURCES feasible_wrench_test.cpp LIBS trady::controllers)
 trady_add_test(rotor_optimizer_test SOURCES rotor_optimizer_test.cpp LIBS trady::controllers)

@@ -34,8 +34,12 @@ struct UnderActuatedGains {
   /// |∫e| bound per attitude axis [rad·s], > 0.
   Eigen::Vector3d attitude_integral_limit_rad_s{0.5, 0.5, 0.5};
   CareOptions riccati{};
+  /// Period of update_attitude() [s]; 0 = the position period. The makers run the position loop at
+  /// 40 Hz on the onboard computer and the attitude loop at 1 kHz on the flight controller.
+  double attitude_period_s = 0.0;
 
-  /// kp = (3, 3, 4) s⁻², ki = (0.3, 0.3, 2) s⁻³, kd = (2.5, 2.5, 3) s⁻¹, |Ki∫e| ≤ (2, 2, 2g) m/s²
+  /// kp = (3, 3, 4) s⁻², ki = (1, 1, 2) s⁻³, kd = (2.5, 2.5, 3) s⁻¹, |Ki∫e| ≤ (2, 2, 2g) m/s²: closed-loop
+  /// poles of s³ + kd s² + kp s + ki at −0.5, −1 ± i (x, y) and −1, −1 ± i (z)
   /// (our choice: the makers' position gains are not published in FACTS).
   static PidGains default_position_gains();
 };
@@ -45,6 +49,14 @@ struct UnderActuatedTarget {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    ///< r_des in {W} [m]
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  ///< ṙ_des in {W} [m/s]
   double yaw_rad = 0.0;                                    ///< yaw of {C} [rad]
+};
+
+/// What the position loop hands to the attitude loop.
+struct UnderActuatedCommand {
+  Eigen::Vector3d desired_force_world_n = Eigen::Vector3d::Zero();      ///< f_des = m·PID in {W} [N]
+  double collective_force_n = 0.0;                                      ///< f_z = (R_WC b)ᵀ f_des [N]
+  UnitThrusts collective_thrusts_n = UnitThrusts::Zero();               ///< λ_z (equation:lambda_z) [N]
+  Eigen::Vector3d target_roll_pitch_yaw_rad = Eigen::Vector3d::Zero();  ///< of {C} (equation:theta, equation:phi)
 };
 
 /// Everything one control cycle computed.
@@ -81,12 +93,19 @@ class UnderActuatedController {
  public:
   /// @throws std::invalid_argument for an invalid model (m, g, λ_max ≤ 0, non-SPD inertia, R_C not
   /// a rotation, non-finite entries), gains (see VectorPid, LqiAttitude; 3 position axes), tilt
-  /// limit outside (0, π/2) or a non-positive integral limit, or period_s ≤ 0.
+  /// limit outside (0, π/2), a non-positive integral limit, period_s ≤ 0 or attitude_period_s < 0.
   /// @throws std::runtime_error if the LQI Riccati equation has no stabilising solution.
   UnderActuatedController(const UnderActuatedModel& model, const UnderActuatedGains& gains, double period_s);
 
-  /// One control cycle. @throws std::invalid_argument for a non-finite estimate or target.
+  /// One control cycle of both loops at period_s (steps 1–5).
+  /// @throws std::invalid_argument for a non-finite estimate or target.
   UnderActuatedOutput update(const EstimatedState& estimate, const UnderActuatedTarget& target);
+  /// The position loop alone (steps 1–3) at period_s; its command is kept for update_attitude().
+  /// @throws std::invalid_argument for a non-finite estimate or target.
+  UnderActuatedCommand update_position(const EstimatedState& estimate, const UnderActuatedTarget& target);
+  /// The attitude loop alone (steps 4–5) at attitude_period_s, with the last position command (a
+  /// zero command before the first update_position()). @throws std::invalid_argument for a non-finite estimate.
+  UnderActuatedOutput update_attitude(const EstimatedState& estimate);
 
   /// Zeroes every integral and the PID memory.
   void reset();
@@ -107,13 +126,18 @@ class UnderActuatedController {
   [[nodiscard]] const LqiAttitude& lqi() const { return lqi_; }
   [[nodiscard]] const UnderActuatedModel& model() const { return model_; }
   [[nodiscard]] double period_s() const { return position_pid_.period_s(); }
+  [[nodiscard]] double attitude_period_s() const { return attitude_period_s_; }
 
  private:
+  UnderActuatedOutput attitude_stage(const EstimatedState& estimate, double step_s);
+
   UnderActuatedModel model_;
   UnderActuatedGains gains_;
   VectorPid position_pid_;
   LqiAttitude lqi_;
   Eigen::Vector3d attitude_integral_ = Eigen::Vector3d::Zero();
+  UnderActuatedCommand command_;
+  double attitude_period_s_;
 };
 
 }  // namespace trady
