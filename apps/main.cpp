@@ -8,6 +8,7 @@
 
 #include "example_command.hpp"
 #include "graph_command.hpp"
+#include "rotors_command.hpp"
 
 #ifndef TRADY_VERSION
 #define TRADY_VERSION "unknown"
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   trady::cli::GraphCommandOptions graph_options;
   CLI::App* example = trady::cli::add_example_command(app, example_options);
   CLI::App* graph = trady::cli::add_graph_command(app, graph_options);
+  trady::cli::RotorsCommandOptions rotors_options;
+  const trady::cli::RotorsCommand rotors = trady::cli::add_rotors_command(app, rotors_options);
 
   try {
     app.parse(argc, argv);
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
   try {
     if (example->parsed()) return trady::cli::run_example_command(example_options, std::cout, std::cerr);
     if (graph->parsed()) return trady::cli::run_graph_command(graph_options, std::cout);
+    if (rotors.evaluate->parsed()) return trady::cli::run_rotors_evaluate(rotors_options, std::cout);
+    if (rotors.optimize->parsed()) return trady::cli::run_rotors_optimize(rotors_options, std::cout, std::cerr);
   } catch (const std::invalid_argument& e) {
     std::cerr << "trady: error: " << e.what() << '\n';
     return 2;

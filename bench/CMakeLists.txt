@@ -11,6 +11,12 @@ add_executable(user_guide_tank user_guide_tank.cpp)
 trady_warnings(user_guide_tank)
 target_link_libraries(user_guide_tank PRIVATE trady::automata)
 
+# Cost of the rotor-configuration problem: f_min/tau_min evaluations and ISRES runs (docs/results.md).
+add_executable(bench_rotor_optimizer rotor_optimizer_bench.cpp)
+trady_warnings(bench_rotor_optimizer)
+target_link_libraries(bench_rotor_optimizer PRIVATE trady::controllers)
+target_compile_definitions(bench_rotor_optimizer PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
 # Smoke tests (label "bench", not "unit"). The root CMakeLists.txt calls enable_testing() only after
 # this directory has been added, and add_test() in a directory where testing is not enabled is
 # silently dropped, so testing is enabled here too (it applies to this directory and below).
@@ -18,6 +24,8 @@ if(TRADY_BUILD_TESTS)
   enable_testing()
   add_test(NAME bench_event_accuracy_quick COMMAND bench_event_accuracy --quick)
   set_tests_properties(bench_event_accuracy_quick PROPERTIES LABELS "bench" TIMEOUT 120)
+  add_test(NAME bench_rotor_optimizer_quick COMMAND bench_rotor_optimizer --quick)
+  set_tests_properties(bench_rotor_optimizer_quick PROPERTIES LABELS "bench" TIMEOUT 120)
   add_test(NAME user_guide_tank COMMAND user_guide_tank ${CMAKE_CURRENT_BINARY_DIR}/user_guide_tank_out)
   set_tests_properties(user_guide_tank PROPERTIES LABELS "bench" TIMEOUT 60)
 endif()

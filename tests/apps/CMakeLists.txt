@@ -50,3 +50,15 @@ set_tests_properties(cli_example_nosuch_fails PROPERTIES LABELS "cli" WILL_FAIL 
 set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/example_out)
 trady_add_cli_test(example_out_writes_files ARGS example|thermostat|--out|${out_dir}
                    CLEAN_DIR ${out_dir} FILES ${out_dir}/trace.csv|${out_dir}/events.csv|${out_dir}/result.json)
+
+# trady rotors: the rotor-configuration problem (equation:prob_state).
+trady_add_cli_test(rotors_evaluate_text ARGS rotors|evaluate
+                   REGEX "f_min,unit \\[N\\] +3\\.10 .*tau_min,assem \\[N m\\] +2\\.80 .*\\*5 angle")
+trady_add_cli_test(rotors_evaluate_json ARGS rotors|evaluate|--json JSON)
+trady_add_cli_test(rotors_optimize_json ARGS rotors|optimize|--seed|1|--evaluations|50000|--json JSON)
+trady_add_cli_test(rotors_optimize_text ARGS rotors|optimize|--seed|3|--evaluations|50000
+                   REGEX "best feasible design.*all constraints met: yes")
+trady_add_cli_test(rotors_optimize_small_budget_fails ARGS rotors|optimize|--evaluations|500 EXIT 1
+                   REGEX "no feasible design found.*raise --evaluations")
+trady_add_cli_test(rotors_needs_an_action ARGS rotors EXIT 2)
+trady_add_cli_test(rotors_negative_weight ARGS rotors|evaluate|--torque-weight|-1 EXIT 2)
