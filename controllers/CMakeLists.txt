@@ -12,6 +12,7 @@ trady_add_library(controllers
     src/under_actuated_controller.cpp
     src/fully_actuated_controller.cpp
     src/thrust_transition.cpp
+    src/saturation.cpp
     src/integral_carry_over.cpp
     src/dynamics_models.cpp
     src/feasible_wrench.cpp

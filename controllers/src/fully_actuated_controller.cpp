@@ -8,6 +8,7 @@
 #include <string>
 
 #include "trady/controllers/attitude.hpp"
+#include "trady/controllers/saturation.hpp"
 
 namespace trady {
 namespace {
@@ -117,16 +118,11 @@ FullyActuatedOutput FullyActuatedController::update(const EstimatedState& estima
   Eigen::Matrix<double, 6, 1> wrench;
   wrench << out.force_body_n, out.torque_body_nm;
   out.unclipped_thrusts_n = allocation_inverse_.middleRows(first_, count_) * wrench;
-  out.thrusts_n.resize(count_);
-  for (int i = 0; i < count_; ++i) {
-    const double wanted = out.unclipped_thrusts_n[i];
-    const double given = std::clamp(wanted, 0.0, model_.max_thrust_n);
-    out.thrusts_n[i] = given;
-    const double clip = std::abs(wanted - given);
-    if (clip > 0.0) ++out.clipped_rotors;
-    out.max_clip_n = std::max(out.max_clip_n, clip);
-    out.total_clip_n += clip;
-  }
+  out.thrusts_n = out.unclipped_thrusts_n;
+  const SaturationReport report = saturate(out.thrusts_n, model_.max_thrust_n);
+  out.clipped_rotors = report.clipped_rotors;
+  out.max_clip_n = report.max_clip_n;
+  out.total_clip_n = report.total_clip_n;
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "trady/controllers/attitude.hpp"
+#include "trady/controllers/saturation.hpp"
 
 namespace trady {
 namespace {
@@ -163,10 +164,10 @@ UnderActuatedOutput UnderActuatedController::attitude_stage(const EstimatedState
 
   // 5. Sum and saturate.
   out.unclipped_thrusts_n = out.collective_thrusts_n + out.rotational_thrusts_n;
-  out.thrusts_n = out.unclipped_thrusts_n.cwiseMax(0.0).cwiseMin(model_.max_thrust_n);
-  const UnitThrusts clip = (out.unclipped_thrusts_n - out.thrusts_n).cwiseAbs();
-  out.clipped_rotors = static_cast<int>((clip.array() > 0.0).count());
-  out.max_clip_n = clip.maxCoeff();
+  out.thrusts_n = out.unclipped_thrusts_n;
+  const SaturationReport report = saturate(out.thrusts_n, model_.max_thrust_n);
+  out.clipped_rotors = report.clipped_rotors;
+  out.max_clip_n = report.max_clip_n;
   return out;
 }
 

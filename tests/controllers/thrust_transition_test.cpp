@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "trady/controllers/saturation.hpp"
 #include "trady/controllers/thrust_transition.hpp"
 
 namespace trady {
@@ -100,6 +101,22 @@ RC_GTEST_PROP(ThrustTransition, SumOfTheScaledThrustsIsTheBlendedTotal, ()) {
     RC_ASSERT(expected >= std::min(frozen, command.sum()) - 1e-12);
     RC_ASSERT(expected <= std::max(frozen, command.sum()) + 1e-12);
   }
+}
+
+TEST(Saturation, ClipsIntoTheRangeAndReportsTheCut) {
+  // The transition scales a command whose total the frozen S_unit exceeds: saturate afterwards.
+  ThrustTransition transition;
+  transition.start(40.0);
+  ThrustVector out = transition.apply(Eigen::Vector4d(1.0, 2.0, 3.0, 4.0));  // ×4 → 4, 8, 12, 16 N
+  const SaturationReport report = saturate(out, 7.0);
+  EXPECT_TRUE(out.isApprox(Eigen::Vector4d(4.0, 7.0, 7.0, 7.0)));
+  EXPECT_EQ(report.clipped_rotors, 3);
+  EXPECT_DOUBLE_EQ(report.max_clip_n, 9.0);
+  EXPECT_DOUBLE_EQ(report.total_clip_n, 1.0 + 5.0 + 9.0);
+  Eigen::Vector2d negative(-0.5, 1.0);
+  EXPECT_EQ(saturate(negative, 7.0).clipped_rotors, 1);
+  EXPECT_EQ(negative[0], 0.0);
+  EXPECT_THROW(saturate(negative, 0.0), std::invalid_argument);
 }
 
 }  // namespace
