@@ -44,7 +44,7 @@ const PidGains& three_axes(const PidGains& gains, const char* which) {
 PidGains FullyActuatedGains::default_position_gains() {
   PidGains gains;
   gains.kp = Eigen::Vector3d(4.0, 4.0, 4.0);
-  gains.ki = Eigen::Vector3d(0.5, 0.5, 2.0);
+  gains.ki = Eigen::Vector3d(2.0, 2.0, 2.0);
   gains.kd = Eigen::Vector3d(3.0, 3.0, 3.0);
   gains.integral_limit = Eigen::Vector3d(2.0, 2.0, 2.0 * 9.81);
   return gains;
@@ -53,7 +53,7 @@ PidGains FullyActuatedGains::default_position_gains() {
 PidGains FullyActuatedGains::default_attitude_gains() {
   PidGains gains;
   gains.kp = Eigen::Vector3d(60.0, 60.0, 30.0);
-  gains.ki = Eigen::Vector3d(5.0, 5.0, 2.0);
+  gains.ki = Eigen::Vector3d(40.0, 40.0, 15.0);
   gains.kd = Eigen::Vector3d(12.0, 12.0, 10.0);
   gains.integral_limit = Eigen::Vector3d::Constant(10.0);
   return gains;

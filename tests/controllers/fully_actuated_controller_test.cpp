@@ -206,12 +206,13 @@ TEST(FullyActuatedController, TwoCopiesFlyTheNonlinearPairToATiltedHover) {
     max_clipped = std::max(max_clipped, a.clipped_rotors + b.clipped_rotors);
     sim.advance(thrusts, kPeriod_s);
   }
-  // THEN it holds position within 1 cm and attitude within 0.01 rad
+  // THEN after 12 s it holds position within 1 mm and attitude within 1 mrad, without clipping
   const EstimatedState end = sim.estimate();
-  EXPECT_LT((target.position_m - end.position_m).norm(), 0.01) << end.position_m.transpose();
+  EXPECT_LT((target.position_m - end.position_m).norm(), 1e-3) << end.position_m.transpose();
   const Eigen::Vector3d attitude_error =
       euler_error(target.roll_pitch_yaw_rad, roll_pitch_yaw(end.attitude.toRotationMatrix()));
-  EXPECT_LT(attitude_error.norm(), 0.01) << attitude_error.transpose();
+  EXPECT_LT(attitude_error.norm(), 1e-3) << attitude_error.transpose();
+  EXPECT_EQ(max_clipped, 0);
 }
 
 }  // namespace

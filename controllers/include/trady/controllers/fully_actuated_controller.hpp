@@ -47,9 +47,11 @@ struct FullyActuatedGains {
   double pseudo_inverse_tolerance = kDefaultPseudoInverseTolerance;  ///< on singular values of Q_n or Q
   AllocationScaling scaling = AllocationScaling::kNormalised;
 
-  /// kp = (4, 4, 4) s⁻², ki = (0.5, 0.5, 2) s⁻³, kd = (3, 3, 3) s⁻¹, |Ki∫e| ≤ (2, 2, 2g) m/s² (ours).
+  /// kp = 4 s⁻², ki = 2 s⁻³, kd = 3 s⁻¹ on every axis, |Ki∫e| ≤ (2, 2, 2g) m/s²: poles of
+  /// s³ + kd s² + kp s + ki at −1, −1 ± i (our choice; the makers' gains are not in FACTS).
   static PidGains default_position_gains();
-  /// kp = (60, 60, 30) s⁻², ki = (5, 5, 2) s⁻³, kd = (12, 12, 10) s⁻¹, |Ki∫e| ≤ 10 rad/s² (ours).
+  /// kp = (60, 60, 30) s⁻², ki = (40, 40, 15) s⁻³, kd = (12, 12, 10) s⁻¹, |Ki∫e| ≤ 10 rad/s²: poles
+  /// near −0.78, −5.6 ± 4.4i (roll, pitch) and −0.62, −4.7 ± 1.5i (yaw) (our choice).
   static PidGains default_attitude_gains();
 };
 
