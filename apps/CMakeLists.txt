@@ -2,10 +2,11 @@
 add_executable(trady
   main.cpp
   example_command.cpp
+  experiment_command.cpp
   graph_command.cpp
   rotors_command.cpp
   text_table.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(trady PRIVATE trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(trady PRIVATE trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS trady RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

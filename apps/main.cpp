@@ -1,4 +1,5 @@
-// The `trady` command-line tool: simulate the shipped examples and analyse their graphs.
+// The `trady` command-line tool: the shipped examples and their graphs, the rotor configuration,
+// and the closed-loop flight experiments.
 
 #include <exception>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "example_command.hpp"
+#include "experiment_command.hpp"
 #include "graph_command.hpp"
 #include "rotors_command.hpp"
 
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   CLI::App* graph = trady::cli::add_graph_command(app, graph_options);
   trady::cli::RotorsCommandOptions rotors_options;
   const trady::cli::RotorsCommand rotors = trady::cli::add_rotors_command(app, rotors_options);
+  trady::cli::ExperimentCommandOptions experiment_options;
+  const trady::cli::ExperimentCommand experiment = trady::cli::add_experiment_command(app, experiment_options);
 
   try {
     app.parse(argc, argv);
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
     if (graph->parsed()) return trady::cli::run_graph_command(graph_options, std::cout);
     if (rotors.evaluate->parsed()) return trady::cli::run_rotors_evaluate(rotors_options, std::cout);
     if (rotors.optimize->parsed()) return trady::cli::run_rotors_optimize(rotors_options, std::cout, std::cerr);
+    if (experiment.circle->parsed()) return trady::cli::run_experiment_circle(experiment_options, std::cout, std::cerr);
+    if (experiment.yaw->parsed()) return trady::cli::run_experiment_yaw(experiment_options, std::cout, std::cerr);
   } catch (const std::invalid_argument& e) {
     std::cerr << "trady: error: " << e.what() << '\n';
     return 2;

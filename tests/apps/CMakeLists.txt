@@ -62,3 +62,11 @@ trady_add_cli_test(rotors_optimize_small_budget_fails ARGS rotors|optimize|--eva
                    REGEX "no feasible design found.*raise --evaluations")
 trady_add_cli_test(rotors_needs_an_action ARGS rotors EXIT 2)
 trady_add_cli_test(rotors_negative_weight ARGS rotors|evaluate|--torque-weight|-1 EXIT 2)
+
+# trady experiment: the paper's closed-loop flights.
+trady_add_cli_test(experiment_yaw_text ARGS experiment|yaw|--calm REGEX "assembled / unit: [0-9.]+×")
+trady_add_cli_test(experiment_circle_json ARGS experiment|circle|--duration|10|--json JSON)
+trady_add_cli_test(experiment_circle_text ARGS experiment|circle|--duration|10
+                   REGEX "female +completed.*male +completed.*assembled +completed")
+trady_add_cli_test(experiment_circle_bad_duration ARGS experiment|circle|--duration|1 EXIT 2)
+trady_add_cli_test(experiment_needs_a_kind ARGS experiment EXIT 2)

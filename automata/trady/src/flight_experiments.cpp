@@ -87,7 +87,8 @@ FlightLoopConfig flight_config(FlightBody body, const FlightConditions& c, Fligh
   config.rotors = truth.rotors_about_center_of_mass();
   config.motors = motors(c, female ? Eigen::VectorXd(e.female_efficiency) : Eigen::VectorXd(e.male_efficiency));
   const UnderActuatedModel model = under_actuated_model(nominal);
-  config.controller = std::make_shared<UnitFlightLaw>(model, UnderActuatedGains{}, c.control_period_s);
+  config.controller =
+      std::make_shared<UnitFlightLaw>(model, UnderActuatedGains{}, c.position_period_s, c.control_period_s);
   // Level {C}: R_WB = R_WC R_C with R_WC = 1 (the airframe itself leans, sec. Flight Characteristics).
   config.initial_state = make_rigid_body_state(start.position_m, Eigen::Vector3d::Zero(),
                                                Eigen::Quaterniond(model.rotation_c).normalized());

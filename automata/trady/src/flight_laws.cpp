@@ -1,21 +1,48 @@
 #include "trady/robot/flight_laws.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "trady/dynamics/constants.hpp"
 
 namespace trady {
 
-UnitFlightLaw::UnitFlightLaw(const UnderActuatedModel& model, const UnderActuatedGains& gains, double period_s)
-    : controller_(model, gains, period_s) {}
+namespace {
+
+UnderActuatedGains with_attitude_period(UnderActuatedGains gains, double attitude_period_s) {
+  gains.attitude_period_s = attitude_period_s;
+  return gains;
+}
+
+}  // namespace
+
+UnitFlightLaw::UnitFlightLaw(const UnderActuatedModel& model, UnderActuatedGains gains, double position_period_s,
+                             double attitude_period_s)
+    : controller_(model, with_attitude_period(std::move(gains), attitude_period_s), position_period_s) {
+  const double ratio = position_period_s / attitude_period_s;
+  ticks_per_position_update_ = std::lround(ratio);
+  if (!(attitude_period_s > 0.0) || ticks_per_position_update_ < 1 ||
+      std::abs(ratio - static_cast<double>(ticks_per_position_update_)) > 1e-9 * ratio) {
+    throw std::invalid_argument("UnitFlightLaw: the position period " + std::to_string(position_period_s) +
+                                " s must be a whole multiple of the attitude period " +
+                                std::to_string(attitude_period_s) + " s");
+  }
+}
 
 void UnitFlightLaw::initialize(const EstimatedState&, const FlightTarget&) {
   controller_.reset();
+  ticks_ = 0;
   controller_.set_position_integral_term(Eigen::Vector3d(0.0, 0.0, controller_.model().gravity_mps2));
 }
 
 void UnitFlightLaw::compute(double, const EstimatedState& measured, const FlightTarget& target,
                             Eigen::Ref<Eigen::VectorXd> thrusts_n) {
-  const UnderActuatedOutput out =
-      controller_.update(measured, UnderActuatedTarget{target.position_m, target.velocity_mps, target.yaw_rad});
+  if (ticks_++ % ticks_per_position_update_ == 0) {
+    (void)controller_.update_position(measured,
+                                      UnderActuatedTarget{target.position_m, target.velocity_mps, target.yaw_rad});
+  }
+  const UnderActuatedOutput out = controller_.update_attitude(measured);
   if (out.clipped_rotors > 0) ++clipped_cycles_;
   thrusts_n = out.thrusts_n;
 }

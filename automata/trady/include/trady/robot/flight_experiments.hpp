@@ -34,11 +34,14 @@ struct FlightConditions {
   SensorNoiseParameters noise = default_noise();
   ModelError model_error{};
   double motor_time_constant_s = 0.05;
-  /// Period of the flight controllers [s]. The robot runs its planner at 40 Hz and its attitude
-  /// loop at 1 kHz on the flight-controller board (FACTS); the simulation runs the whole flight
-  /// controller at this rate. At 40 Hz the unit's LQI with the makers' weights is unstable against a
-  /// 0.05 s motor lag (measured: the unit flips within seconds); from 100 Hz on it holds.
+  /// Period of the attitude loops [s] (the flight loop's tick). The robot runs its planner and
+  /// position loop at 40 Hz and its attitude loop at 1 kHz on the flight-controller board (FACTS).
+  /// Run at 40 Hz, the unit's LQI with the makers' weights flips the unit within seconds against a
+  /// 0.05 s motor lag (measured); from 100 Hz on it holds. The assembled controller runs entirely at
+  /// this period.
   double control_period_s = 0.005;
+  /// Period of the unit's position loop [s]: 40 Hz; a whole multiple of control_period_s.
+  double position_period_s = 0.025;
   std::uint64_t seed = 1;
 
   /// σ = (0.15, 0.15, 0.05) N, correlation 1 s: a gentle indoor draught.

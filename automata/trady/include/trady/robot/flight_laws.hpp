@@ -11,10 +11,13 @@
 namespace trady {
 
 /// One unit in the unitary state: UnderActuatedController (position PID, target roll/pitch,
-/// λ_z along λ_s, LQI attitude). Targets are for the {C} frame.
+/// λ_z along λ_s, LQI attitude). Targets are for the {C} frame. As on the robot, the position loop
+/// runs at position_period_s (40 Hz) and the attitude loop at every tick (attitude_period_s).
 class UnitFlightLaw final : public FlightControlLaw {
  public:
-  UnitFlightLaw(const UnderActuatedModel& model, const UnderActuatedGains& gains, double period_s);
+  /// @throws std::invalid_argument unless position_period_s is a whole multiple of attitude_period_s.
+  UnitFlightLaw(const UnderActuatedModel& model, UnderActuatedGains gains, double position_period_s,
+                double attitude_period_s);
 
   [[nodiscard]] int rotor_count() const override { return kUnitRotors; }
   /// Preloads the position integral with the hover acceleration (0, 0, g): the unit has taken off.
@@ -29,6 +32,8 @@ class UnitFlightLaw final : public FlightControlLaw {
 
  private:
   UnderActuatedController controller_;
+  long ticks_per_position_update_ = 1;
+  long ticks_ = 0;
   long clipped_cycles_ = 0;
 };
 
