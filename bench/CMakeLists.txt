@@ -17,6 +17,12 @@ trady_warnings(bench_rotor_optimizer)
 target_link_libraries(bench_rotor_optimizer PRIVATE trady::controllers)
 target_compile_definitions(bench_rotor_optimizer PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# One flight-controller cycle (unit and assembled), the LQI design and a closed-loop second.
+add_executable(bench_controller_cycle controller_cycle_bench.cpp)
+trady_warnings(bench_controller_cycle)
+target_link_libraries(bench_controller_cycle PRIVATE trady::robot)
+target_compile_definitions(bench_controller_cycle PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
 # Smoke tests (label "bench", not "unit"). The root CMakeLists.txt calls enable_testing() only after
 # this directory has been added, and add_test() in a directory where testing is not enabled is
 # silently dropped, so testing is enabled here too (it applies to this directory and below).
@@ -26,6 +32,8 @@ if(TRADY_BUILD_TESTS)
   set_tests_properties(bench_event_accuracy_quick PROPERTIES LABELS "bench" TIMEOUT 120)
   add_test(NAME bench_rotor_optimizer_quick COMMAND bench_rotor_optimizer --quick)
   set_tests_properties(bench_rotor_optimizer_quick PROPERTIES LABELS "bench" TIMEOUT 120)
+  add_test(NAME bench_controller_cycle_quick COMMAND bench_controller_cycle --quick)
+  set_tests_properties(bench_controller_cycle_quick PROPERTIES LABELS "bench" TIMEOUT 120)
   add_test(NAME user_guide_tank COMMAND user_guide_tank ${CMAKE_CURRENT_BINARY_DIR}/user_guide_tank_out)
   set_tests_properties(user_guide_tank PROPERTIES LABELS "bench" TIMEOUT 60)
 endif()
