@@ -188,6 +188,14 @@ class Run {
     long steps = 0;
     while (t_ < options_.end_time_s) {
       const double stop = next_stop();
+      if (stop - t_ <= 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(t_), std::abs(stop)})) {
+        // A tick or the end a few rounding errors ahead (k·period against end_time_s): CVODE cannot
+        // step that far (CV_TOO_CLOSE), and the state cannot change measurably. Arrive there as is.
+        emit_outputs_as_is(stop);
+        t_ = stop;
+        if (t_ < options_.end_time_s) restart_solver(/*shift_near_zero_roots=*/process_ticks_at(t_));
+        continue;
+      }
       double reached = t_;
       const int flag = integrator_->step(stop, reached);
       if (++steps > options_.max_steps) {
@@ -204,6 +212,18 @@ class Run {
         const bool jumped = process_ticks_at(t_);
         restart_solver(/*shift_near_zero_roots=*/jumped);
       }
+    }
+  }
+
+  // Output samples up to `up_to` when the solver has not moved since its restart at t_: the state
+  // is x_ itself (dense output is only defined at the restart time).
+  void emit_outputs_as_is(double up_to) {
+    if (options_.output_period_s <= 0.0 || output_index_ == 0) return;
+    for (;;) {
+      const double t = output_origin_ + static_cast<double>(output_index_) * options_.output_period_s;
+      if (t > up_to || t > options_.end_time_s) break;
+      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, x_});
+      ++output_index_;
     }
   }
 

@@ -359,3 +359,25 @@ TEST(Simulator, EachRunGetsItsOwnAbstractState) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+TEST(Simulator, TickWithinRoundingOfTheEndTimeIsReachedWithoutASolverFailure) {
+  // 2400 ticks of a period a little under 1/120 s: the last lands 7e-15 s before end_time_s = 20,
+  // closer than CVODE can step (CV_TOO_CLOSE).
+  AutomatonBuilder b("fine_clock");
+  b.location("a").states({"x"}).flow([](double, ConstStateRef, StateRef xdot) { xdot[0] = 1.0; });
+  b.every("tick", 0.00833333333333333, [](double, LocationId, StateRef, StateRef) {});  // 1/120 rounded down
+  b.initial("a", StateVector::Zero(1));
+  SimulationOptions o;
+  o.end_time_s = 20.0;
+  o.output_period_s = 0.5;
+  const SimulationResult r = Simulator(b.build(), o).run();
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_NEAR(r.final_state[0], 20.0, 1e-8);
+  EXPECT_EQ(r.final_time_s, 20.0);
+}
+
+}  // namespace
+}  // namespace trady
