@@ -1,9 +1,13 @@
 # Benchmarks: programs that print figures (docs/performance.md). No timed assertions anywhere.
 
+# Shared by the benchmark programs: machine description and a per-call timer.
+add_library(trady_bench_support STATIC bench_support.cpp)
+trady_warnings(trady_bench_support)
+
 # Event-time accuracy and cost: trady's Simulator (CVODE rootfinding) against a fixed-step RK4.
 add_executable(bench_event_accuracy event_accuracy.cpp)
 trady_warnings(bench_event_accuracy)
-target_link_libraries(bench_event_accuracy PRIVATE trady::examples trady::automata)
+target_link_libraries(bench_event_accuracy PRIVATE trady_bench_support trady::examples trady::automata)
 target_compile_definitions(bench_event_accuracy PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The program of docs/user-guide.md (a water tank with a fill/drain valve).
@@ -14,13 +18,13 @@ target_link_libraries(user_guide_tank PRIVATE trady::automata)
 # Cost of the rotor-configuration problem: f_min/tau_min evaluations and ISRES runs (docs/results.md).
 add_executable(bench_rotor_optimizer rotor_optimizer_bench.cpp)
 trady_warnings(bench_rotor_optimizer)
-target_link_libraries(bench_rotor_optimizer PRIVATE trady::controllers)
+target_link_libraries(bench_rotor_optimizer PRIVATE trady_bench_support trady::controllers)
 target_compile_definitions(bench_rotor_optimizer PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # One flight-controller cycle (unit and assembled), the LQI design and a closed-loop second.
 add_executable(bench_controller_cycle controller_cycle_bench.cpp)
 trady_warnings(bench_controller_cycle)
-target_link_libraries(bench_controller_cycle PRIVATE trady::robot)
+target_link_libraries(bench_controller_cycle PRIVATE trady_bench_support trady::robot)
 target_compile_definitions(bench_controller_cycle PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # Smoke tests (label "bench", not "unit"). The root CMakeLists.txt calls enable_testing() only after

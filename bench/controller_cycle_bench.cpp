@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "trady/controllers/dynamics_models.hpp"
 #include "trady/robot/flight_experiments.hpp"
 #include "trady/robot/flight_laws.hpp"
@@ -27,29 +28,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Timing {
-  double median_us = 0.0;
-  double fastest_us = 0.0;
-};
-
-// Median and fastest time of one call [µs] over `samples` samples of at least `min_sample_s` each.
-Timing time_call(const std::function<void()>& call, int samples, double min_sample_s) {
-  std::vector<double> per_call;
-  for (int s = 0; s < samples; ++s) {
-    long calls = 0;
-    const auto start = Clock::now();
-    double elapsed = 0.0;
-    do {
-      call();
-      ++calls;
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < min_sample_s);
-    per_call.push_back(1e6 * elapsed / static_cast<double>(calls));
-  }
-  std::sort(per_call.begin(), per_call.end());
-  return {per_call[per_call.size() / 2], per_call.front()};
-}
 
 trady::EstimatedState hover_estimate(const Eigen::Quaterniond& attitude) {
   trady::EstimatedState s;
@@ -73,8 +51,10 @@ int main(int argc, char** argv) {
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
-  std::printf("trady bench_controller_cycle\ndate:     %s\nmachine:  %s %s %s\nbuild:    %s\n", date, machine.sysname,
-              machine.release, machine.machine, TRADY_BENCH_BUILD_TYPE);
+  std::printf(
+      "trady bench_controller_cycle\ndate:     %s\nmachine:  %s %s %s\ncpu:      %s\nbuild:    %s\nload avg: %s\n",
+      date, machine.sysname, machine.release, machine.machine, trady::bench::cpu_model().c_str(),
+      TRADY_BENCH_BUILD_TYPE, trady::bench::load_average().c_str());
   std::printf("timing:   median (fastest) of %d samples, each >= %.0f ms of repeated calls\n\n", samples,
               1e3 * min_sample_s);
 
@@ -89,25 +69,26 @@ int main(int argc, char** argv) {
   UnderActuatedController unit_controller(unit_model, gains, 0.025);
   const EstimatedState unit_state = hover_estimate(Eigen::Quaterniond(unit_model.rotation_c));
   const UnderActuatedTarget unit_target{target.position_m, target.velocity_mps, target.yaw_rad};
-  const Timing position =
-      time_call([&] { (void)unit_controller.update_position(unit_state, unit_target); }, samples, min_sample_s);
-  const Timing lqi = time_call([&] { (void)unit_controller.update_attitude(unit_state); }, samples, min_sample_s);
-  const Timing lqi_design =
-      time_call([&] { const LqiAttitude design(unit_model.inertia_kgm2, unit_model.q_tran_c, unit_model.q_rot_c); },
-                samples, min_sample_s);
+  const trady::bench::Timing position = trady::bench::time_per_call(
+      [&] { (void)unit_controller.update_position(unit_state, unit_target); }, samples, min_sample_s);
+  const trady::bench::Timing lqi =
+      trady::bench::time_per_call([&] { (void)unit_controller.update_attitude(unit_state); }, samples, min_sample_s);
+  const trady::bench::Timing lqi_design = trady::bench::time_per_call(
+      [&] { const LqiAttitude design(unit_model.inertia_kgm2, unit_model.q_tran_c, unit_model.q_rot_c); }, samples,
+      min_sample_s);
 
   AssembledFlightLaw assembled(assembled_model, FullyActuatedGains{}, 0.005);
   const EstimatedState assembled_state = hover_estimate(Eigen::Quaterniond::Identity());
   assembled.initialize(assembled_state, target);
-  const Timing assembled_cycle =
-      time_call([&] { assembled.compute(0.0, assembled_state, target, thrusts); }, samples, min_sample_s);
+  const trady::bench::Timing assembled_cycle = trady::bench::time_per_call(
+      [&] { assembled.compute(0.0, assembled_state, target, thrusts); }, samples, min_sample_s);
   FullyActuatedController one_copy(assembled_model, FullyActuatedGains{}, 0.005, RotorSlice::trady_unit(0));
   const FullyActuatedTarget copy_target{target.position_m, target.velocity_mps, Eigen::Vector3d(0, 0, 0.1)};
-  const Timing copy_cycle =
-      time_call([&] { (void)one_copy.update(assembled_state, copy_target); }, samples, min_sample_s);
+  const trady::bench::Timing copy_cycle =
+      trady::bench::time_per_call([&] { (void)one_copy.update(assembled_state, copy_target); }, samples, min_sample_s);
 
   std::printf("%-52s %12s %12s\n", "operation", "median [us]", "fastest [us]");
-  auto row = [](const char* name, const Timing& t) {
+  auto row = [](const char* name, const trady::bench::Timing& t) {
     std::printf("%-52s %12.3f %12.3f\n", name, t.median_us, t.fastest_us);
   };
   row("unit: position loop (update_position, 40 Hz)", position);

@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "trady/automata/simulator.hpp"
 #include "trady/examples/bouncing_ball.hpp"
 #include "trady/examples/thermostat.hpp"
@@ -382,21 +383,6 @@ void print_ratios(const std::vector<Row>& trady, const std::vector<Row>& rk4, in
   }
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  std::string model = "unknown";
-  int processors = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("processor", 0) == 0) ++processors;
-    if (model == "unknown" && line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) model = line.substr(colon + 2);
-    }
-  }
-  return model + " (" + std::to_string(processors) + " logical CPUs in /proc/cpuinfo)";
-}
-
 void print_header(const TimingPlan& plan, bool quick) {
   utsname u{};
   uname(&u);
@@ -447,13 +433,6 @@ struct Comparison {
   std::vector<Row> trady;
   std::vector<Row> rk4;
 };
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return in ? one + " " + five + " " + fifteen : std::string("unknown");
-}
 
 int run_benchmarks(bool quick) {
   TimingPlan plan;

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "trady/controllers/feasible_wrench.hpp"
 #include "trady/controllers/rotor_optimizer.hpp"
 #include "trady/dynamics/assembly.hpp"
@@ -31,52 +32,6 @@ namespace trady::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  std::string model = "unknown";
-  int processors = 0;
-  while (std::getline(in, line)) {
-    if (line.rfind("processor", 0) == 0) ++processors;
-    if (model == "unknown" && line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) model = line.substr(colon + 2);
-    }
-  }
-  return model + " (" + std::to_string(processors) + " logical CPUs in /proc/cpuinfo)";
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return in ? one + " " + five + " " + fifteen : std::string("unknown");
-}
-
-struct Timing {
-  double median_us = 0.0;
-  double fastest_us = 0.0;
-};
-
-// Each sample repeats `work` until it has run for at least `min_sample_s`; returns the median and
-// the fastest sample, per call.
-Timing time_per_call(const std::function<void()>& work, int repetitions, double min_sample_s) {
-  std::vector<double> per_call_us;
-  for (int r = 0; r < repetitions; ++r) {
-    long calls = 0;
-    const auto start = Clock::now();
-    double elapsed = 0.0;
-    do {
-      work();
-      ++calls;
-      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-    } while (elapsed < min_sample_s);
-    per_call_us.push_back(1e6 * elapsed / static_cast<double>(calls));
-  }
-  std::sort(per_call_us.begin(), per_call_us.end());
-  return {per_call_us[per_call_us.size() / 2], per_call_us.front()};
-}
 
 volatile double sink = 0.0;  // keeps the timed results alive
 
