@@ -110,8 +110,8 @@ double residual(const CareProblem& pr, const Eigen::MatrixXd& p) {
   return absolute / denominator;
 }
 
-// Kleinman–Newton from the gain `gain` (and, if given, the matrix P it came from with its residual).
-// Keeps the best P seen. Returns false only if not a single step could be taken and no P was given.
+// Kleinman–Newton from the gain `gain` (and, if given, the matrix P it came from). Keeps the best P
+// seen; throws if there is none or it does not stabilise.
 void refine(const CareProblem& pr, Eigen::MatrixXd gain, std::optional<Eigen::MatrixXd> initial_p,
             const CareOptions& options, CareSolution& out) {
   Eigen::MatrixXd best_p;

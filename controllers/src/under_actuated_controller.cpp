@@ -168,6 +168,7 @@ UnderActuatedOutput UnderActuatedController::attitude_stage(const EstimatedState
   const SaturationReport report = saturate(out.thrusts_n, model_.max_thrust_n);
   out.clipped_rotors = report.clipped_rotors;
   out.max_clip_n = report.max_clip_n;
+  out.total_clip_n = report.total_clip_n;
   return out;
 }
 

@@ -99,6 +99,7 @@ TEST(UnderActuatedController, SaturationIsReported) {
   EXPECT_EQ(out.clipped_rotors, 4);
   EXPECT_TRUE((out.thrusts_n.array() == m.max_thrust_n).all());
   EXPECT_NEAR(out.max_clip_n, (out.unclipped_thrusts_n.array() - m.max_thrust_n).maxCoeff(), 1e-12);
+  EXPECT_NEAR(out.total_clip_n, (out.unclipped_thrusts_n.array() - m.max_thrust_n).sum(), 1e-12);
 }
 
 TEST(UnderActuatedController, RejectsBadModelsAndInputs) {

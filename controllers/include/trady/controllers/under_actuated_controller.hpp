@@ -72,6 +72,7 @@ struct UnderActuatedOutput {
   LqiState attitude_state = LqiState::Zero();                           ///< x of equation:state_func
   int clipped_rotors = 0;                                               ///< rotors outside [0, λ_max]
   double max_clip_n = 0.0;                                              ///< largest |λ − sat(λ)| [N]
+  double total_clip_n = 0.0;                                            ///< Σ |λ − sat(λ)| [N]
 };
 
 /// Position PID → desired force → target roll and pitch, collective thrust λ_z along λ_s, and the
