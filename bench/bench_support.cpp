@@ -1,11 +1,29 @@
 #include "bench_support.hpp"
 
+#include <sys/utsname.h>
+
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <vector>
 
 namespace trady::bench {
+
+std::string utc_date() {
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  return date;
+}
+
+std::string machine_description(bool include_version) {
+  utsname u{};
+  uname(&u);
+  std::string text = std::string(u.sysname) + " " + u.release + " ";
+  if (include_version) text += std::string(u.version) + " ";
+  return text + u.machine;
+}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");

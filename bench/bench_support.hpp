@@ -6,6 +6,10 @@
 
 namespace trady::bench {
 
+/// Now, as "YYYY-MM-DD HH:MM:SS UTC".
+std::string utc_date();
+/// uname(2): "sysname release machine", with the kernel's version string before machine if asked.
+std::string machine_description(bool include_version = false);
 /// "model name (N logical CPUs in /proc/cpuinfo)", or "unknown (…)".
 std::string cpu_model();
 /// The 1, 5 and 15 minute load averages from /proc/loadavg, or "unknown".

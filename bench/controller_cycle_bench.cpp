@@ -6,12 +6,9 @@
 //   --quick  few repetitions (a smoke test); the default takes the median of 15 samples, each at
 //            least 20 ms of repeated calls.
 
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,15 +43,9 @@ int main(int argc, char** argv) {
   const int samples = quick ? 3 : 15;
   const double min_sample_s = quick ? 0.002 : 0.02;
 
-  utsname machine{};
-  uname(&machine);
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
-  std::printf(
-      "trady bench_controller_cycle\ndate:     %s\nmachine:  %s %s %s\ncpu:      %s\nbuild:    %s\nload avg: %s\n",
-      date, machine.sysname, machine.release, machine.machine, trady::bench::cpu_model().c_str(),
-      TRADY_BENCH_BUILD_TYPE, trady::bench::load_average().c_str());
+  std::printf("trady bench_controller_cycle\ndate:     %s\nmachine:  %s\ncpu:      %s\nbuild:    %s\nload avg: %s\n",
+              trady::bench::utc_date().c_str(), trady::bench::machine_description().c_str(),
+              trady::bench::cpu_model().c_str(), TRADY_BENCH_BUILD_TYPE, trady::bench::load_average().c_str());
   std::printf("timing:   median (fastest) of %d samples, each >= %.0f ms of repeated calls\n\n", samples,
               1e3 * min_sample_s);
 

@@ -9,14 +9,11 @@
 //   --quick  3 repetitions of one run each (a smoke test); the default is 15 repetitions of at
 //            least 20 ms each. Wall times are medians over the repetitions (std::chrono::steady_clock).
 
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -384,14 +381,9 @@ void print_ratios(const std::vector<Row>& trady, const std::vector<Row>& rk4, in
 }
 
 void print_header(const TimingPlan& plan, bool quick) {
-  utsname u{};
-  uname(&u);
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
   std::printf("trady bench_event_accuracy%s\n", quick ? " --quick" : "");
-  std::printf("date:      %s\n", date);
-  std::printf("machine:   %s %s %s %s\n", u.sysname, u.release, u.version, u.machine);
+  std::printf("date:      %s\n", utc_date().c_str());
+  std::printf("machine:   %s\n", machine_description(/*include_version=*/true).c_str());
   std::printf("cpu:       %s\n", cpu_model().c_str());
   std::printf("compiler:  %s, build type %s\n", __VERSION__, TRADY_BENCH_BUILD_TYPE);
   std::printf(

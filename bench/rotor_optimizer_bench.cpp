@@ -7,12 +7,9 @@
 //            times (median and fastest sample) and runs ISRES at 10 000, 50 000 and 200 000
 //            evaluations for seeds 1–3.
 
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -39,14 +36,9 @@ int run(bool quick) {
   const int repetitions = quick ? 3 : 15;
   const double min_sample_s = quick ? 0.005 : 0.05;
 
-  utsname u{};
-  uname(&u);
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
   std::printf("trady bench_rotor_optimizer%s\n", quick ? " --quick" : "");
-  std::printf("date:      %s\n", date);
-  std::printf("machine:   %s %s %s\n", u.sysname, u.release, u.machine);
+  std::printf("date:      %s\n", utc_date().c_str());
+  std::printf("machine:   %s\n", machine_description().c_str());
   std::printf("cpu:       %s\n", cpu_model().c_str());
   std::printf("compiler:  %s, build type %s\n", __VERSION__, TRADY_BENCH_BUILD_TYPE);
   std::printf("load avg:  %s (1, 5, 15 min) before the runs\n", load_average().c_str());
