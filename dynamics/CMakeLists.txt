@@ -12,4 +12,6 @@ trady_add_library(dynamics
     src/sensor_noise.cpp
     src/interaction_force.cpp
     src/disturbances.cpp
+    src/rigid_coupling.cpp
+    src/docking_mechanism.cpp
   PUBLIC_DEPS Eigen3::Eigen)

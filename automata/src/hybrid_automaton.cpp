@@ -42,6 +42,58 @@ HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
   return h;
 }
 
+HybridAutomaton::HybridAutomaton(const HybridAutomaton& other)
+    : name_(other.name_),
+      graph_(other.graph_),
+      out_edges_(other.out_edges_),
+      initial_location_(other.initial_location_),
+      initial_state_(other.initial_state_),
+      discrete_names_(other.discrete_names_),
+      initial_discrete_(other.initial_discrete_),
+      time_events_(other.time_events_),
+      abstract_state_factory_(other.abstract_state_factory_) {
+  reindex_edges();
+}
+
+HybridAutomaton::HybridAutomaton(HybridAutomaton&& other) noexcept
+    : name_(std::move(other.name_)),
+      graph_(std::move(other.graph_)),
+      out_edges_(std::move(other.out_edges_)),
+      initial_location_(other.initial_location_),
+      initial_state_(std::move(other.initial_state_)),
+      discrete_names_(std::move(other.discrete_names_)),
+      initial_discrete_(std::move(other.initial_discrete_)),
+      time_events_(std::move(other.time_events_)),
+      abstract_state_factory_(std::move(other.abstract_state_factory_)) {
+  reindex_edges();
+}
+
+HybridAutomaton& HybridAutomaton::operator=(const HybridAutomaton& other) {
+  if (this != &other) *this = HybridAutomaton(other);
+  return *this;
+}
+
+HybridAutomaton& HybridAutomaton::operator=(HybridAutomaton&& other) noexcept {
+  if (this != &other) {
+    name_ = std::move(other.name_);
+    graph_ = std::move(other.graph_);
+    out_edges_ = std::move(other.out_edges_);
+    initial_location_ = other.initial_location_;
+    initial_state_ = std::move(other.initial_state_);
+    discrete_names_ = std::move(other.discrete_names_);
+    initial_discrete_ = std::move(other.initial_discrete_);
+    time_events_ = std::move(other.time_events_);
+    abstract_state_factory_ = std::move(other.abstract_state_factory_);
+    reindex_edges();
+  }
+  return *this;
+}
+
+void HybridAutomaton::reindex_edges() {
+  edges_.assign(boost::num_edges(graph_), AutomatonGraph::edge_descriptor{});
+  for (auto [it, end] = boost::edges(graph_); it != end; ++it) edges_.at(graph_[*it].id) = *it;
+}
+
 std::optional<LocationId> HybridAutomaton::find_location(std::string_view name) const {
   for (LocationId v = 0; v < location_count(); ++v) {
     if (graph_[v].name == name) return v;

@@ -68,6 +68,7 @@ void check_options(const SimulationOptions& o) {
   require(o.zeno.accumulation_horizon_s >= 0.0, "zeno.accumulation_horizon_s must be ≥ 0 (0 disables rule 2)");
   require(o.guard_semantics == GuardSemantics::kContinuous || o.sample_period_s > 0.0,
           "sample_period_s must be > 0 for sampled guard semantics");
+  require(o.terminal_dwell_s >= 0.0, "terminal_dwell_s must be ≥ 0 (+∞ runs to end_time_s)");
 }
 
 // The first tick phase + k·period that is ≥ t (k ≥ 0), with its index.
@@ -106,6 +107,7 @@ class Run {
                                   format_time(context_.time_s));
     }
     t_ = context_.time_s;
+    end_time_ = options_.end_time_s;
     location_ = context_.location;
     x_ = context_.state;
     d_ = context_.discrete;
@@ -178,7 +180,7 @@ class Run {
   }
 
   double next_stop() const {
-    double stop = options_.end_time_s;
+    double stop = end_time_;
     for (double tick : event_next_) stop = std::min(stop, tick);
     if (options_.guard_semantics == GuardSemantics::kSampled) stop = std::min(stop, sample_next_);
     return stop;
@@ -186,14 +188,14 @@ class Run {
 
   void integrate() {
     long steps = 0;
-    while (t_ < options_.end_time_s) {
+    while (t_ < end_time_) {
       const double stop = next_stop();
       if (stop - t_ <= 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(t_), std::abs(stop)})) {
         // A tick or the end a few rounding errors ahead (k·period against end_time_s): CVODE cannot
         // step that far (CV_TOO_CLOSE), and the state cannot change measurably. Arrive there as is.
         emit_outputs_as_is(stop);
         t_ = stop;
-        if (t_ < options_.end_time_s) restart_solver(/*shift_near_zero_roots=*/process_ticks_at(t_));
+        if (t_ < end_time_) restart_solver(/*shift_near_zero_roots=*/process_ticks_at(t_));
         continue;
       }
       double reached = t_;
@@ -208,7 +210,7 @@ class Run {
       x_ = integrator_->state();
       if (flag == CV_ROOT_RETURN) {
         handle_roots();
-      } else if (flag == CV_TSTOP_RETURN && t_ < options_.end_time_s) {
+      } else if (flag == CV_TSTOP_RETURN && t_ < end_time_) {
         const bool jumped = process_ticks_at(t_);
         restart_solver(/*shift_near_zero_roots=*/jumped);
       }
@@ -221,8 +223,8 @@ class Run {
     if (options_.output_period_s <= 0.0 || output_index_ == 0) return;
     for (;;) {
       const double t = output_origin_ + static_cast<double>(output_index_) * options_.output_period_s;
-      if (t > up_to || t > options_.end_time_s) break;
-      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, x_});
+      if (t > up_to || t > end_time_) break;
+      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, x_, d_});
       ++output_index_;
     }
   }
@@ -236,9 +238,9 @@ class Run {
     StateVector y(x_.size());
     for (;;) {
       const double t = output_origin_ + static_cast<double>(output_index_) * options_.output_period_s;
-      if (t > up_to || t > options_.end_time_s) break;
+      if (t > up_to || t > end_time_) break;
       integrator_->interpolate(t, y);
-      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, y});
+      result_.trace.push_back(TraceSample{t, location_, SampleKind::kOutput, y, d_});
       ++output_index_;
     }
   }
@@ -390,6 +392,7 @@ class Run {
       instant_chain_.clear();
     }
     StateVector pre = x_;
+    const StateVector discrete_before = d_;  // a reset may write the discrete variables
     StateVector post;
     try {
       post = edge.reset ? edge.reset(t_, x_, d_) : x_;
@@ -407,6 +410,7 @@ class Run {
                                                 format_state(post) + " at t = " + format_time(t_)};
     }
     record(SampleKind::kPreJump);
+    result_.trace.back().discrete = discrete_before;
     EventRecord event;
     event.time_s = t_;
     event.edge = e;
@@ -426,6 +430,9 @@ class Run {
     location_ = target;
     x_ = std::move(post);
     record(SampleKind::kPostJump);
+    if (to.terminal && options_.terminal_dwell_s < std::numeric_limits<double>::infinity()) {
+      end_time_ = std::min(end_time_, t_ + options_.terminal_dwell_s);
+    }
     check_zeno(e);
   }
 
@@ -535,7 +542,7 @@ class Run {
     integrator_->restart(t_, x_, rhs, roots, layout.directions);
   }
 
-  void record(SampleKind kind) { result_.trace.push_back(TraceSample{t_, location_, kind, x_}); }
+  void record(SampleKind kind) { result_.trace.push_back(TraceSample{t_, location_, kind, x_, d_}); }
 
   const HybridAutomaton& automaton_;
   const SimulationOptions& options_;
@@ -546,6 +553,7 @@ class Run {
   LocationId location_ = 0;
   StateVector x_;
   StateVector d_;
+  double end_time_ = 0.0;  // options_.end_time_s, or earlier once a terminal location is entered
   SimulationResult result_;
 
   detail::SundialsContext sundials_;  // declared before the integrator: outlives it

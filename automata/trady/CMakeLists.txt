@@ -4,4 +4,7 @@ trady_add_library(robot
     src/flight_loop.cpp
     src/flight_laws.cpp
     src/flight_experiments.cpp
+    src/mission.cpp
+    src/mission_config.cpp
+    src/mission_report.cpp
   PUBLIC_DEPS trady::automata trady::dynamics trady::controllers)

@@ -59,8 +59,18 @@ class HybridAutomaton {
   /// Largest location dimension (width of trace tables).
   [[nodiscard]] int max_dimension() const;
 
+  // Copies and moves re-index the edges: an edge descriptor points into its own graph's storage,
+  // and boost::adjacency_list copies (it has no move constructor), so copied descriptors would
+  // point into the source's graph.
+  HybridAutomaton(const HybridAutomaton& other);
+  HybridAutomaton(HybridAutomaton&& other) noexcept;
+  HybridAutomaton& operator=(const HybridAutomaton& other);
+  HybridAutomaton& operator=(HybridAutomaton&& other) noexcept;
+  ~HybridAutomaton() = default;
+
  private:
   HybridAutomaton() = default;
+  void reindex_edges();
 
   std::string name_;
   AutomatonGraph graph_;

@@ -1,6 +1,7 @@
 #pragma once
 // Settings of one simulation run.
 
+#include <limits>
 #include <string_view>
 
 namespace trady {
@@ -55,6 +56,9 @@ struct SimulationOptions {
 
   GuardSemantics guard_semantics = GuardSemantics::kContinuous;
   double sample_period_s = 0.025;  ///< tick of the sampled semantics (40 Hz)
+  /// Once a terminal location is entered, the run ends this long after (status kCompleted), so a
+  /// mission that finished or aborted early does not integrate to end_time_s. +∞: run to end_time_s.
+  double terminal_dwell_s = std::numeric_limits<double>::infinity();
 };
 
 constexpr std::string_view to_string(Integrator i) { return i == Integrator::kBdf ? "bdf" : "adams"; }

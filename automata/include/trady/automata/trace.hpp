@@ -22,7 +22,8 @@ struct TraceSample {
   double time_s = 0.0;
   LocationId location = 0;
   SampleKind kind = SampleKind::kOutput;
-  StateVector state;  ///< dim n(location)
+  StateVector state;     ///< dim n(location)
+  StateVector discrete;  ///< the discrete variables held at time_s (after the jump for kPostJump)
 };
 
 /// One discrete jump.

@@ -1,0 +1,171 @@
+// End-to-end runs of the TRADY mission automaton: the full assembly → assembled → disassembly
+// sequence, every jump checked against its guard, forced retries, a forced snag, and the two guard
+// semantics on the same seed.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "trady/automata/simulation_options.hpp"
+#include "trady/robot/mission.hpp"
+#include "trady/robot/mission_report.hpp"
+
+namespace trady {
+namespace {
+
+namespace loc = mission_location;
+
+std::vector<std::string> sequence(const MissionSummary& s) {
+  std::vector<std::string> names;
+  for (const LocationVisit& v : s.visits) names.push_back(v.location);
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : " → ") + n;
+  return out;
+}
+
+// Runs shared by several tests (each takes a second or two).
+const MissionRun& default_run() {
+  static const MissionRun run = run_mission(MissionConfig::paper_default());
+  return run;
+}
+
+TEST(Mission, DefaultScenarioAssemblesHoldsAndDisassembles) {
+  const MissionRun& run = default_run();
+  const MissionSummary s = summarize(run);
+  ASSERT_EQ(s.status, RunStatus::kCompleted) << s.message;
+  EXPECT_EQ(s.outcome, "complete") << joined(sequence(s)) << " seed " << run.config.seed;
+  // The nominal path, possibly with retries in between.
+  const std::vector<std::string> names = sequence(s);
+  const std::vector<std::string> milestones = {loc::kSeparated,   loc::kStandby,   loc::kApproach, loc::kDocking,
+                                               loc::kToAssembled, loc::kAssembled, loc::kToUnit,   loc::kUndocking,
+                                               loc::kSeparation,  loc::kComplete};
+  auto it = names.begin();
+  for (const std::string& m : milestones) {
+    it = std::find(it, names.end(), m);
+    ASSERT_NE(it, names.end()) << "missing " << m << " in " << joined(names);
+  }
+  ASSERT_TRUE(s.docking_duration_s.has_value());
+  EXPECT_GT(*s.docking_duration_s, 1.0);
+  ASSERT_EQ(s.switches.size(), 2u);
+  EXPECT_TRUE(s.switches[0].to_assembled);
+  EXPECT_FALSE(s.switches[1].to_assembled);
+  // The docking lock is engaged exactly between capture and the release command.
+  for (const TraceSample& sample : run.result.trace) {
+    const std::string& name = run.automaton->location(sample.location).name;
+    const bool locked = sample.discrete[MissionLayout::kMagnet] > 0.5;
+    if (name == loc::kToAssembled || name == loc::kAssembled || name == loc::kToUnit) {
+      EXPECT_TRUE(locked) << name << " at " << sample.time_s;
+    }
+    if (name == loc::kSeparated || name == loc::kStandby || name == loc::kApproach || name == loc::kSeparation) {
+      EXPECT_FALSE(locked) << name << " at " << sample.time_s;
+    }
+  }
+}
+
+// Every jump happened where its guard holds: at the logged pre-jump state the guard holds (within
+// the crossing's rounding); for edges that fire on a crossing, it did not hold at the last trace
+// sample in that location before the jump (so the jump was not late).
+TEST(Mission, EveryJumpHappenedWhereItsGuardHolds) {
+  const MissionRun& run = default_run();
+  const HybridAutomaton& h = *run.automaton;
+  ASSERT_FALSE(run.result.events.empty());
+  for (const EventRecord& e : run.result.events) {
+    const Edge& edge = h.edge(e.edge);
+    EXPECT_TRUE(edge.guard.holds(e.time_s, e.pre_state, 1e-6))
+        << edge.label << " at " << e.time_s << ": robustness " << edge.guard.robustness(e.time_s, e.pre_state);
+    EXPECT_EQ(e.post_state.size(), h.location(e.to).dimension);
+    // The last output sample strictly before the jump, in the source location.
+    const TraceSample* before = nullptr;
+    for (const TraceSample& s : run.result.trace) {
+      if (s.time_s >= e.time_s - 1e-9) break;
+      if (s.kind == SampleKind::kOutput) before = &s;
+    }
+    if (before != nullptr && before->location == e.from && !edge.urgent) {
+      EXPECT_LT(edge.guard.robustness(before->time_s, before->state), 1e-6)
+          << edge.label << " already held at " << before->time_s << " (jump at " << e.time_s << ")";
+    }
+  }
+}
+
+TEST(Mission, CaptureConservesMomentumAndReleaseSplitsAtRest) {
+  const MissionRun& run = default_run();
+  const MissionModels models = MissionModels::from(run.config);
+  for (const EventRecord& e : run.result.events) {
+    if (e.label != "captured" && e.label != "released") continue;
+    const bool capture = e.label == "captured";
+    const StateVector& separate = capture ? e.pre_state : e.post_state;
+    const StateVector& docked = capture ? e.post_state : e.pre_state;
+    const auto [f, m] = unit_states(models, false, separate);
+    const Eigen::Vector3d p_units = models.female_body.mass_kg * f.segment<3>(RigidBodyState::kVelocity) +
+                                    models.male_body.mass_kg * m.segment<3>(RigidBodyState::kVelocity);
+    const Eigen::Vector3d p_pair = models.pair_body.mass_kg * docked.segment<3>(RigidBodyState::kVelocity);
+    EXPECT_LT((p_units - p_pair).norm(), 1e-9 * (1.0 + p_pair.norm())) << e.label << " at " << e.time_s;
+  }
+}
+
+TEST(Mission, GustDuringApproachForcesStandbyApproachRetriesThatEnd) {
+  MissionConfig config = MissionConfig::paper_default();
+  // A lateral push on the male during Approach (sec. Approach State: recover through Standby).
+  const MissionSummary base = summarize(default_run());
+  double approach_start = 0.0;
+  for (const LocationVisit& v : base.visits) {
+    if (v.location == loc::kApproach) {
+      approach_start = v.enter_s;
+      break;
+    }
+  }
+  ASSERT_GT(approach_start, 0.0);
+  config.disturbances.impulses.push_back(GustImpulse{approach_start + 1.0, 0.3, true, Eigen::Vector3d(0.0, 3.0, 0.0)});
+  const MissionRun run = run_mission(config);
+  const MissionSummary s = summarize(run);
+  ASSERT_EQ(s.status, RunStatus::kCompleted) << s.message;
+  EXPECT_GE(s.alignment_retries, 1) << joined(sequence(s));
+  EXPECT_TRUE(s.outcome == "complete" || s.outcome == "abort") << s.outcome << ": " << joined(sequence(s));
+  EXPECT_EQ(s.outcome, "complete") << joined(sequence(s));
+}
+
+TEST(Mission, ForcedSnagEndsInAbortNotInAHang) {
+  MissionConfig config = MissionConfig::paper_default();
+  // Motion capture reports the male 3 cm to the side of where it is: the FSM believes it aligned,
+  // the probe meets the drogue outside its capture radius.
+  config.male.position_bias_m = Eigen::Vector3d(0.0, 0.03, 0.0);
+  const MissionRun run = run_mission(config);
+  const MissionSummary s = summarize(run);
+  ASSERT_EQ(s.status, RunStatus::kCompleted) << s.message;
+  EXPECT_EQ(s.outcome, loc::kAbort) << joined(sequence(s));
+  EXPECT_EQ(s.abort_cause, "snag") << joined(sequence(s));
+  EXPECT_LT(s.simulated_s, config.end_time_s) << "the run should end soon after Abort (terminal dwell)";
+}
+
+TEST(Mission, SampledSemanticsGivesTheSameSequenceWithinOneControlPeriod) {
+  const MissionSummary continuous = summarize(default_run());
+  MissionConfig config = MissionConfig::paper_default();
+  config.semantics = GuardSemantics::kSampled;
+  const MissionSummary sampled = summarize(run_mission(config));
+  ASSERT_EQ(sequence(continuous), sequence(sampled))
+      << "continuous: " << joined(sequence(continuous)) << "\nsampled: " << joined(sequence(sampled));
+  // A sampled guard is seen at the first 40 Hz tick at or after its crossing: each jump adds at most
+  // one period of delay to the offset it inherits from the jumps before (the trajectories differ
+  // by then). Clock guards are quantised to the same grid.
+  const double period = config.controllers.position_period_s;
+  double previous = 0.0;
+  double largest = 0.0;
+  for (std::size_t i = 1; i < continuous.visits.size(); ++i) {
+    const double dt = sampled.visits[i].enter_s - continuous.visits[i].enter_s;
+    EXPECT_LE(std::abs(dt - previous), period + 1e-9) << continuous.visits[i].location;
+    EXPECT_LE(std::abs(dt), 2.0 * period) << continuous.visits[i].location;
+    largest = std::max(largest, std::abs(dt));
+    previous = dt;
+  }
+  RecordProperty("largest_event_time_difference_s", std::to_string(largest));
+}
+
+}  // namespace
+}  // namespace trady
