@@ -4,7 +4,7 @@
 #   make deps          install missing Debian packages
 #   make build         configure BUILD_DIR (Release) and build everything
 #   make test          build, check formatting, run the tests (all but the `long` label)
-#   make demo          build the `trady` tool and run `trady example bouncing_ball`
+#   make demo          build the `trady` tool and simulate the default mission into BUILD_DIR/demo
 #   make format-check  clang-format --dry-run --Werror over tracked *.cpp / *.hpp
 #   make format        apply clang-format to them
 #   make clean         remove BUILD_DIR
@@ -37,7 +37,7 @@ test: deps build format-check
 
 demo: configure
 	$(CMAKE) --build $(BUILD_DIR) -j$(JOBS) --target trady
-	$(BUILD_DIR)/apps/trady example bouncing_ball
+	$(BUILD_DIR)/apps/trady simulate --out $(BUILD_DIR)/demo
 
 format-check: deps
 	@bash scripts/format.sh check

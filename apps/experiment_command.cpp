@@ -1,14 +1,20 @@
 #include "experiment_command.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <functional>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "mission_outputs.hpp"
 #include "text_table.hpp"
 #include "trady/robot/flight_experiments.hpp"
+#include "trady/robot/mission_report.hpp"
 
 namespace trady::cli {
 namespace {
@@ -33,6 +39,133 @@ nlohmann::json run_json(const FlightRunResult& r, double wall_s) {
           {"max_tilt_rad", r.max_tilt_rad},
           {"solver_steps", r.statistics.steps},
           {"wall_time_s", wall_s}};
+}
+
+// The paper's figures for the switch (sec. Stability of System Switching).
+constexpr double kPaperRiseWith_m = 0.065;
+constexpr double kPaperRiseWithout_m = 0.39;
+constexpr double kPaperJumpWithout_n = 5.0;
+
+struct TransitionRun {
+  const char* key;    // with_transition / without_transition
+  const char* title;  // table header
+  MissionRun run;
+  MissionSummary summary;
+};
+
+std::optional<SwitchSummary> first_switch(const MissionSummary& s, bool to_assembled) {
+  for (const SwitchSummary& w : s.switches) {
+    if (w.to_assembled == to_assembled) return w;
+  }
+  return std::nullopt;
+}
+
+nlohmann::json switch_json(const std::optional<SwitchSummary>& w, double max_thrust_n) {
+  if (!w) return nullptr;
+  return {{"time_s", w->time_s},
+          {"total_before_n", w->total_before_n},
+          {"total_new_raw_n", w->total_new_raw_n},
+          {"total_new_applied_n", w->total_new_applied_n},
+          {"total_jump_n", w->total_jump_n},
+          {"max_rise_m", w->max_rise_m},
+          {"altitude_excursion_m", w->altitude_excursion_m},
+          {"altitude_excursion_before_m", w->altitude_excursion_before_m},
+          {"peak_desired_thrust_n", w->peak_desired_thrust_n},
+          {"max_thrust_n", max_thrust_n},
+          {"exceeds_max_thrust", w->peak_desired_thrust_n > max_thrust_n},
+          {"clipped_samples", w->clipped_samples}};
+}
+
+nlohmann::json comparison_json(const std::vector<TransitionRun>& runs) {
+  const MissionSummary& first = runs.front().summary;
+  nlohmann::json j;
+  j["experiment"] = "transition";
+  j["scenario"] = first.name;
+  j["seed"] = first.seed;
+  j["semantics"] = first.semantics;
+  j["window_s"] = kSwitchWindow_s;
+  for (const char* which : {"docking", "undocking"}) {
+    nlohmann::json side;
+    for (const TransitionRun& r : runs) {
+      side[r.key] = switch_json(first_switch(r.summary, std::string(which) == "docking"), r.summary.max_thrust_n);
+    }
+    j[which] = side;
+  }
+  for (const TransitionRun& r : runs) {
+    j["outcome"][r.key] = r.summary.outcome;
+    nlohmann::json summary = mission_summary_json(r.run, r.summary);
+    summary.erase("scenario_yaml");  // in each run's summary.json and scenario.yaml
+    j["runs"][r.key] = summary;
+  }
+  j["paper"] = {
+      {"with_transition", {{"max_rise_m", kPaperRiseWith_m}}},
+      {"without_transition",
+       {{"total_jump_n", kPaperJumpWithout_n}, {"exceeds_max_thrust", true}, {"max_rise_m", kPaperRiseWithout_m}}},
+      {"disassembly", "safe either way"}};
+  return j;
+}
+
+// One row of the comparison: a quantity of the switch, formatted, and the paper's figure for it.
+struct ComparisonRow {
+  std::string quantity;
+  std::function<std::string(const SwitchSummary&, double max_thrust_n)> cell;
+  std::string paper_docking;
+  std::string paper_undocking;
+};
+
+std::vector<ComparisonRow> comparison_rows() {
+  using W = const SwitchSummary&;
+  const std::string rise_paper =
+      "with ≈ " + format_fixed(kPaperRiseWith_m, 3) + ", without ≈ " + format_fixed(kPaperRiseWithout_m, 2);
+  return {
+      {"switch time [s]", [](W w, double) { return format_fixed(w.time_s, 2); }, "", ""},
+      {"Σλ before → after [N]",
+       [](W w, double) { return format_fixed(w.total_before_n, 2) + " → " + format_fixed(w.total_new_applied_n, 2); },
+       "", ""},
+      {"Σλ the new controller asked [N]", [](W w, double) { return format_fixed(w.total_new_raw_n, 2); }, "", ""},
+      {"Σλ jump [N]", [](W w, double) { return (w.total_jump_n >= 0.0 ? "+" : "") + format_fixed(w.total_jump_n, 2); },
+       "without: ≈ +" + format_fixed(kPaperJumpWithout_n, 0), ""},
+      {"max rise [m]", [](W w, double) { return format_fixed(w.max_rise_m, 3); }, rise_paper, "safe either way"},
+      {"altitude excursion after [m]", [](W w, double) { return format_fixed(w.altitude_excursion_m, 3); }, "", ""},
+      {"altitude excursion before [m]", [](W w, double) { return format_fixed(w.altitude_excursion_before_m, 3); }, "",
+       ""},
+      {"peak desired rotor thrust [N]",
+       [](W w, double max_thrust_n) {
+         return format_fixed(w.peak_desired_thrust_n, 2) + " / " + format_fixed(max_thrust_n, 1) +
+                (w.peak_desired_thrust_n > max_thrust_n ? " (over)" : "");
+       },
+       "without: beyond λ_max", ""},
+      {"clipped samples", [](W w, double) { return std::to_string(w.clipped_samples); }, "", ""},
+  };
+}
+
+void print_switch_comparison(std::ostream& out, const std::vector<TransitionRun>& runs, bool to_assembled) {
+  const char* name = to_assembled ? "docking switch (unit → assembled)" : "undocking switch (assembled → unit)";
+  bool any = false;
+  for (const TransitionRun& r : runs) any = any || first_switch(r.summary, to_assembled).has_value();
+  if (!any) {
+    out << name << ": in neither run\n";
+    return;
+  }
+  out << name << ", " << format_fixed(kSwitchWindow_s, 0) << " s window:\n";
+  std::vector<std::string> header{"quantity"};
+  std::vector<TextTable::Align> alignment{TextTable::Align::kLeft};
+  for (const TransitionRun& r : runs) {
+    header.emplace_back(r.title);
+    alignment.push_back(TextTable::Align::kRight);
+  }
+  header.emplace_back("paper");
+  TextTable table(header, alignment);
+  for (const ComparisonRow& row : comparison_rows()) {
+    std::vector<std::string> cells{row.quantity};
+    for (const TransitionRun& r : runs) {
+      const std::optional<SwitchSummary> w = first_switch(r.summary, to_assembled);
+      cells.push_back(w ? row.cell(*w, r.summary.max_thrust_n) : std::string("— (no switch)"));
+    }
+    cells.push_back(to_assembled ? row.paper_docking : row.paper_undocking);
+    table.add_row(cells);
+  }
+  table.print(out);
 }
 
 int report_failures(const std::vector<FlightRunResult>& runs, std::ostream& err) {
@@ -66,6 +199,23 @@ ExperimentCommand add_experiment_command(CLI::App& app, ExperimentCommandOptions
   command.yaw->add_option("--step", options.yaw_step_rad, "yaw step [rad]")
       ->check(CLI::Range(0.05, 3.0))
       ->capture_default_str();
+
+  command.transition = experiment->add_subcommand(
+      "transition", "the mission with and without the thrust transition: the switches side by side with the paper");
+  CLI::App* t = command.transition;
+  t->add_option("SCENARIO", options.scenario_path, "scenario file (default: the embedded default scenario)")
+      ->type_name("");
+  t->add_option("--out", options.output_directory,
+                "write with_transition/, without_transition/ (each as `simulate --out`) and comparison.json here")
+      ->type_name("DIR");
+  add_override_options(t, options.mission, false);
+  t->add_flag("--json", options.json, "print the comparison as JSON instead of tables");
+  t->add_flag("--quiet", options.quiet, "no progress lines on stderr");
+  t->add_flag("--no-plots", options.no_plots, "with --out: do not run gnuplot");
+  t->footer(
+      "Both runs use the same scenario and seed; only controllers.transition.enabled differs.\n"
+      "Exit codes: 0 both runs ended complete or in Abort (a safe, deliberate end); 4 a run is incomplete or\n"
+      "the simulator failed; 2 a usage error, a bad scenario or an unwritable output directory.");
   return command;
 }
 
@@ -154,6 +304,78 @@ int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& ou
   table.print(out);
   out << "\nassembled / unit: " << format_fixed(ratio, 1) << "× (paper ≈ 9×)\n";
   return report_failures(results, err);
+}
+
+int run_experiment_transition(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err) {
+  namespace fs = std::filesystem;
+  MissionConfig with = load_mission_config(options.scenario_path, options.mission);
+  with.controllers.transition.enabled = true;
+  MissionConfig without = with;
+  without.controllers.transition.enabled = false;
+
+  const bool write = !options.output_directory.empty();
+  const fs::path dir(options.output_directory);
+  if (write) {
+    prepare_output_directory((dir / "with_transition").string());
+    prepare_output_directory((dir / "without_transition").string());
+  }
+
+  std::vector<TransitionRun> runs;
+  for (auto [config, key, title] : {std::tuple{&with, "with_transition", "with transition"},
+                                    std::tuple{&without, "without_transition", "without transition"}}) {
+    MissionRun run = run_mission_with_progress(*config, options.quiet, err, std::string("(") + title + ") ");
+    MissionSummary summary = summarize(run);
+    runs.push_back({key, title, std::move(run), std::move(summary)});
+  }
+
+  const nlohmann::json comparison = comparison_json(runs);
+  if (options.json) {
+    out << comparison.dump(2) << '\n';
+  } else {
+    const MissionSummary& s = runs.front().summary;
+    out << "thrust transition (equation:trans_lambda) on and off: mission '" << s.name << "' ("
+        << (options.scenario_path.empty() ? std::string("embedded default scenario") : options.scenario_path)
+        << "), seed " << s.seed << ", " << s.semantics << " guards\n\n";
+    print_switch_comparison(out, runs, true);
+    out << '\n';
+    print_switch_comparison(out, runs, false);
+    out << '\n';
+    TextTable outcomes({"run", "outcome", "docking [s]", "retries", "simulated [s]", "wall [s]"},
+                       {TextTable::Align::kLeft, TextTable::Align::kLeft, TextTable::Align::kRight,
+                        TextTable::Align::kRight, TextTable::Align::kRight, TextTable::Align::kRight});
+    for (const TransitionRun& r : runs) {
+      const MissionSummary& m = r.summary;
+      outcomes.add_row({r.title, describe_outcome(m),
+                        m.docking_duration_s ? format_fixed(*m.docking_duration_s, 2) : std::string("—"),
+                        std::to_string(m.alignment_retries + m.docking_retries), format_fixed(m.simulated_s, 1),
+                        format_fixed(m.wall_time_s, 2)});
+    }
+    outcomes.print(out);
+    out << "\npaper: with the transition the robot rose about " << format_fixed(kPaperRiseWith_m, 3)
+        << " m; without it the total thrust jumped by about +" << format_fixed(kPaperJumpWithout_n, 0)
+        << " N, rotors were asked beyond their limit and it rose about " << format_fixed(kPaperRiseWithout_m, 2)
+        << " m; disassembly was safe either way.\n";
+  }
+
+  if (write) {
+    std::ostream& log = options.json ? err : out;
+    log << '\n';
+    for (const TransitionRun& r : runs) {
+      write_mission_directory((dir / r.key).string(), r.run, r.summary, options.no_plots, log, err);
+    }
+    const fs::path comparison_path = dir / "comparison.json";
+    write_file_atomically(comparison_path.string(), comparison.dump(2) + '\n');
+    log << "wrote " << comparison_path.string() << '\n';
+  }
+
+  int code = 0;
+  for (const TransitionRun& r : runs) {
+    if (mission_exit_code(r.summary) == kExitIncomplete) {
+      err << "trady: run " << r.title << " is " << describe_outcome(r.summary) << '\n';
+      code = kExitIncomplete;
+    }
+  }
+  return code;
 }
 
 }  // namespace trady::cli

@@ -1,10 +1,13 @@
 #pragma once
-// `trady experiment circle|yaw`: the paper's closed-loop flight experiments in simulation.
+// `trady experiment circle|yaw|transition`: the paper's closed-loop flight experiments in simulation.
 
 #include <cstdint>
 #include <iosfwd>
+#include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "simulate_command.hpp"
 
 namespace trady::cli {
 
@@ -14,14 +17,21 @@ struct ExperimentCommandOptions {
   bool json = false;
   double duration_s = 60.0;   ///< circle: two laps at two laps a minute
   double yaw_step_rad = 2.0;  ///< yaw: the commanded step
+  // transition: the mission with and without the thrust transition.
+  std::string scenario_path;     ///< empty: the embedded default scenario
+  std::string output_directory;  ///< empty: print the comparison only
+  ScenarioOverrides mission;     ///< --seed, --semantics, --end-time
+  bool quiet = false;
+  bool no_plots = false;
 };
 
 struct ExperimentCommand {
   CLI::App* circle = nullptr;
   CLI::App* yaw = nullptr;
+  CLI::App* transition = nullptr;
 };
 
-/// Registers `experiment circle` and `experiment yaw`; parsed values land in `options`.
+/// Registers `experiment circle`, `experiment yaw` and `experiment transition`; parsed values land in `options`.
 ExperimentCommand add_experiment_command(CLI::App& app, ExperimentCommandOptions& options);
 
 /// The circle (radius 0.5 m, 1 m altitude, two laps a minute) for the female unit, the male unit and
@@ -30,5 +40,11 @@ int run_experiment_circle(const ExperimentCommandOptions& options, std::ostream&
 /// A yaw step at hover for a unit and the assembled pair: the largest yaw torque delivered beside
 /// the paper's. Returns 0 when both runs completed.
 int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err);
+/// The mission twice, with and without the thrust transition (same scenario and seed): the docking
+/// and undocking switches side by side beside the paper's figures. With an output directory, each
+/// run's files and plots go to with_transition/ and without_transition/, plus comparison.json.
+/// Returns 0 when both runs ended complete or in Abort, kExitIncomplete otherwise.
+/// @throws std::invalid_argument for a bad scenario, std::runtime_error for an unwritable directory.
+int run_experiment_transition(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace trady::cli

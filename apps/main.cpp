@@ -1,5 +1,5 @@
 // The `trady` command-line tool: the shipped examples and their graphs, the rotor configuration,
-// and the closed-loop flight experiments.
+// the closed-loop flight experiments, and assembly/disassembly missions from YAML scenarios.
 
 #include <exception>
 #include <iostream>
@@ -11,6 +11,8 @@
 #include "experiment_command.hpp"
 #include "graph_command.hpp"
 #include "rotors_command.hpp"
+#include "scenario_command.hpp"
+#include "simulate_command.hpp"
 
 #ifndef TRADY_VERSION
 #define TRADY_VERSION "unknown"
@@ -29,6 +31,10 @@ int main(int argc, char** argv) {
   const trady::cli::RotorsCommand rotors = trady::cli::add_rotors_command(app, rotors_options);
   trady::cli::ExperimentCommandOptions experiment_options;
   const trady::cli::ExperimentCommand experiment = trady::cli::add_experiment_command(app, experiment_options);
+  trady::cli::SimulateCommandOptions simulate_options;
+  CLI::App* simulate = trady::cli::add_simulate_command(app, simulate_options);
+  trady::cli::ScenarioCommandOptions scenario_options;
+  const trady::cli::ScenarioCommand scenario = trady::cli::add_scenario_command(app, scenario_options);
 
   try {
     app.parse(argc, argv);
@@ -44,6 +50,12 @@ int main(int argc, char** argv) {
     if (rotors.optimize->parsed()) return trady::cli::run_rotors_optimize(rotors_options, std::cout, std::cerr);
     if (experiment.circle->parsed()) return trady::cli::run_experiment_circle(experiment_options, std::cout, std::cerr);
     if (experiment.yaw->parsed()) return trady::cli::run_experiment_yaw(experiment_options, std::cout, std::cerr);
+    if (experiment.transition->parsed()) {
+      return trady::cli::run_experiment_transition(experiment_options, std::cout, std::cerr);
+    }
+    if (simulate->parsed()) return trady::cli::run_simulate_command(simulate_options, std::cout, std::cerr);
+    if (scenario.show->parsed()) return trady::cli::run_scenario_show(std::cout);
+    if (scenario.check->parsed()) return trady::cli::run_scenario_check(scenario_options, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "trady: error: " << e.what() << '\n';
     return 2;

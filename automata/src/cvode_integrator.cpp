@@ -35,12 +35,19 @@ CvodeIntegrator::CvodeIntegrator(const SundialsContext& context, int dimension, 
   check_cvode(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
   check_cvode(CVodeSStolerances(memory_.get(), settings.relative_tolerance, settings.absolute_tolerance),
               "CVodeSStolerances");
-  // Dense direct linear solver for the Newton iteration (BDF and Adams alike).
-  matrix_.reset(SUNDenseMatrix(dimension, dimension, ctx));
-  if (!matrix_) throw std::runtime_error("SUNDenseMatrix failed");
-  linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx));
-  if (!linear_solver_) throw std::runtime_error("SUNLinSol_Dense failed");
-  check_cvode(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  if (settings.method == Integrator::kAdamsFixedPoint) {
+    // Fixed-point (functional) iteration: no Jacobian, no linear solver.
+    nonlinear_solver_.reset(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx));
+    if (!nonlinear_solver_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+    check_cvode(CVodeSetNonlinearSolver(memory_.get(), nonlinear_solver_.get()), "CVodeSetNonlinearSolver");
+  } else {
+    // Dense direct linear solver for the Newton iteration (BDF and Adams alike).
+    matrix_.reset(SUNDenseMatrix(dimension, dimension, ctx));
+    if (!matrix_) throw std::runtime_error("SUNDenseMatrix failed");
+    linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), ctx));
+    if (!linear_solver_) throw std::runtime_error("SUNLinSol_Dense failed");
+    check_cvode(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  }
   if (settings.max_step_s > 0.0) check_cvode(CVodeSetMaxStep(memory_.get(), settings.max_step_s), "CVodeSetMaxStep");
   check_cvode(CVodeSetNoInactiveRootWarn(memory_.get()), "CVodeSetNoInactiveRootWarn");
 }
@@ -48,6 +55,7 @@ CvodeIntegrator::CvodeIntegrator(const SundialsContext& context, int dimension, 
 CvodeIntegrator::~CvodeIntegrator() {
   // Order matters: CVODE memory first, then the solver, the matrix and the vector it references.
   memory_.reset();
+  nonlinear_solver_.reset();
   linear_solver_.reset();
   matrix_.reset();
   y_.reset();
@@ -64,13 +72,19 @@ void CvodeIntegrator::restart(double t0, ConstStateRef x0, RhsCallback rhs, Root
   roots_ = std::move(roots);
   storage_ = x0;
   check_cvode(CVodeReInit(memory_.get(), t0, y_.get()), initialized_ ? "CVodeReInit" : "CVodeReInit (first start)");
+  const bool first = !initialized_;
   initialized_ = true;
-  root_count_ = static_cast<int>(directions.size());
-  check_cvode(CVodeRootInit(memory_.get(), root_count_, root_count_ > 0 ? &CvodeIntegrator::root_trampoline : nullptr),
-              "CVodeRootInit");
-  if (root_count_ > 0) {
-    std::vector<int> dirs = directions;
-    check_cvode(CVodeSetRootDirection(memory_.get(), dirs.data()), "CVodeSetRootDirection");
+  // CVodeReInit keeps the root functions' count and directions; set them only when they change.
+  if (first || directions != directions_) {
+    root_count_ = static_cast<int>(directions.size());
+    check_cvode(
+        CVodeRootInit(memory_.get(), root_count_, root_count_ > 0 ? &CvodeIntegrator::root_trampoline : nullptr),
+        "CVodeRootInit");
+    directions_ = directions;
+    if (root_count_ > 0) {
+      std::vector<int> dirs = directions;
+      check_cvode(CVodeSetRootDirection(memory_.get(), dirs.data()), "CVodeSetRootDirection");
+    }
   }
 }
 

@@ -19,6 +19,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "trady/automata/simulation_options.hpp"
 #include "trady/automata/trace.hpp"
@@ -102,6 +103,9 @@ class CvodeIntegrator {
   struct LinearSolverDeleter {
     void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
   };
+  struct NonlinearSolverDeleter {
+    void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
+  };
   struct CvodeDeleter {
     void operator()(void* mem) const { CVodeFree(&mem); }
   };
@@ -109,12 +113,14 @@ class CvodeIntegrator {
   int dimension_;
   bool initialized_ = false;
   int root_count_ = 0;
-  StateVector storage_;  // owned here, wrapped by N_VMake_Serial so SUNDIALS never frees it
+  std::vector<int> directions_;  // the root directions CVODE was last given
+  StateVector storage_;          // owned here, wrapped by N_VMake_Serial so SUNDIALS never frees it
   std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> y_;
   StateVector dense_storage_;  // target of CVodeGetDky
   std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> dense_;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> matrix_;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver_;
+  std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> nonlinear_solver_;
   std::unique_ptr<void, CvodeDeleter> memory_;
   RhsCallback rhs_;
   RootCallback roots_;

@@ -567,7 +567,19 @@ MissionConfig Parser::parse(std::string_view yaml_text, const MissionConfig& bas
   read(m, "terminal_dwell_s", c.terminal_dwell_s);
   read(m, "output_period_s", c.output_period_s);
   if (const Entry* e = find(m, "solver")) {
-    const Entries s = map(*e, {"relative_tolerance", "absolute_tolerance"});
+    const Entries s = map(*e, {"method", "relative_tolerance", "absolute_tolerance"});
+    if (const Entry* method = find(s, "method")) {
+      const std::string v = text(*method);
+      if (v == "adams_fixed_point") {
+        c.integrator = Integrator::kAdamsFixedPoint;
+      } else if (v == "adams") {
+        c.integrator = Integrator::kAdams;
+      } else if (v == "bdf") {
+        c.integrator = Integrator::kBdf;
+      } else {
+        fail(*method, "expected adams_fixed_point, adams or bdf (CVODE's method), got '" + v + "'");
+      }
+    }
     read(s, "relative_tolerance", c.relative_tolerance);
     read(s, "absolute_tolerance", c.absolute_tolerance);
   }
@@ -758,6 +770,7 @@ std::string to_yaml(const MissionConfig& c) {
   w.value("terminal_dwell_s", c.terminal_dwell_s);
   w.value("output_period_s", c.output_period_s);
   w.open("solver");
+  w.value("method", std::string(to_string(c.integrator)));
   w.value("relative_tolerance", c.relative_tolerance);
   w.value("absolute_tolerance", c.absolute_tolerance);
   w.close();

@@ -110,6 +110,7 @@ class Comparison {
     text("name", a.name, b.name);
     flag("seed", a.seed == b.seed, true);
     flag("semantics", a.semantics == b.semantics, true);
+    flag("solver.method", a.integrator == b.integrator, true);
     number("end_time_s", a.end_time_s, b.end_time_s);
     number("terminal_dwell_s", a.terminal_dwell_s, b.terminal_dwell_s);
     number("output_period_s", a.output_period_s, b.output_period_s);
@@ -258,6 +259,7 @@ MissionConfig everything_changed() {
   c.name = "all: \"changed\" \\ \t #not a comment";
   c.seed = std::numeric_limits<std::uint64_t>::max();
   c.semantics = GuardSemantics::kSampled;
+  c.integrator = Integrator::kBdf;
   c.end_time_s = 42.5;
   c.terminal_dwell_s = 0.0;
   c.output_period_s = 0.02;

@@ -861,6 +861,7 @@ SimulationOptions mission_simulation_options(const MissionConfig& config) {
   o.absolute_tolerance = config.absolute_tolerance;
   o.output_period_s = config.output_period_s;
   o.guard_semantics = config.semantics;
+  o.integrator = config.integrator;
   o.sample_period_s = config.controllers.position_period_s;
   o.terminal_dwell_s = config.terminal_dwell_s;
   return o;

@@ -10,6 +10,9 @@ namespace trady {
 enum class Integrator {
   kBdf,    ///< backward differentiation formulas with Newton iteration and a dense linear solver
   kAdams,  ///< Adams–Moulton (non-stiff problems), also with Newton iteration and the dense solver
+  /// Adams–Moulton with fixed-point iteration: no Jacobian and no linear algebra, the cheapest per
+  /// step for non-stiff problems whose steps are short anyway (e.g. cut by a fast sampled controller).
+  kAdamsFixedPoint,
 };
 
 /// How guards are evaluated.
@@ -61,7 +64,9 @@ struct SimulationOptions {
   double terminal_dwell_s = std::numeric_limits<double>::infinity();
 };
 
-constexpr std::string_view to_string(Integrator i) { return i == Integrator::kBdf ? "bdf" : "adams"; }
+constexpr std::string_view to_string(Integrator i) {
+  return i == Integrator::kBdf ? "bdf" : i == Integrator::kAdams ? "adams" : "adams_fixed_point";
+}
 constexpr std::string_view to_string(GuardSemantics s) {
   return s == GuardSemantics::kContinuous ? "continuous" : "sampled";
 }

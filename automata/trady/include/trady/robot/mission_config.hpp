@@ -144,6 +144,9 @@ struct MissionConfig {
   double end_time_s = 60.0;       ///< > 0 [s]
   double terminal_dwell_s = 2.0;  ///< keep simulating this long after Complete or Abort [s] (≥ 0)
   double output_period_s = 0.01;  ///< trace sample period [s] (> 0)
+  /// CVODE's method. The 200 Hz controller restarts the solver every 5 ms, so steps are short and
+  /// the fixed-point Adams method, with no Jacobian, is about 5× faster than BDF here (bench_mission).
+  Integrator integrator = Integrator::kAdamsFixedPoint;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
 
