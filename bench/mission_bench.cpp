@@ -3,7 +3,7 @@
 // itself, resets, trace output). Each automaton function is wrapped with a timer, so the shares are
 // measured, not estimated; the wrapping costs about two clock reads per call, reported separately.
 //
-//   bench_mission [--end S] [--repeat N] [--sampled]
+//   bench_mission [--end S] [--repeat N] [--sampled] [--method adams_fixed_point|adams|bdf]
 
 #include <chrono>
 #include <cstdio>
@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   double end_s = 0.0;
   int repeat = 3;
   bool sampled = false;
+  std::string method;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--end") == 0 && i + 1 < argc) {
       end_s = std::atof(argv[++i]);
@@ -101,17 +102,24 @@ int main(int argc, char** argv) {
       repeat = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--sampled") == 0) {
       sampled = true;
+    } else if (std::strcmp(argv[i], "--method") == 0 && i + 1 < argc) {
+      method = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: bench_mission [--end S] [--repeat N] [--sampled]\n");
+      std::fprintf(stderr,
+                   "usage: bench_mission [--end S] [--repeat N] [--sampled] [--method adams_fixed_point|adams|bdf]\n");
       return 2;
     }
   }
   trady::MissionConfig config = trady::MissionConfig::paper_default();
   if (end_s > 0.0) config.end_time_s = end_s;
   if (sampled) config.semantics = trady::GuardSemantics::kSampled;
+  if (method == "bdf") config.integrator = trady::Integrator::kBdf;
+  if (method == "adams") config.integrator = trady::Integrator::kAdams;
+  if (method == "adams_fixed_point") config.integrator = trady::Integrator::kAdamsFixedPoint;
 
-  std::printf("bench_mission: the default TRADY mission, %s semantics (%s build)\n",
-              std::string(trady::to_string(config.semantics)).c_str(), TRADY_BENCH_BUILD_TYPE);
+  std::printf("bench_mission: the default TRADY mission, %s semantics, %s (%s build)\n",
+              std::string(trady::to_string(config.semantics)).c_str(),
+              std::string(trady::to_string(config.integrator)).c_str(), TRADY_BENCH_BUILD_TYPE);
   std::printf("%s\n\n", trady::bench::machine_description().c_str());
 
   // Plain runs: the real-time factor.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "trady/automata/builder.hpp"
 #include "trady/automata/simulator.hpp"
@@ -33,6 +34,53 @@ TEST(Simulator, RootJustHandledIsNotFoundAgain) {
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_NEAR(r.events[0].time_s, 1.0, 1e-12);
+}
+
+// A copied or moved automaton owns its edges: Boost's adjacency_list copies its edge storage, and
+// edge descriptors copied along with it would point into the source (which may be gone).
+TEST(Simulator, CopiedAndMovedAutomataKeepTheirOwnEdges) {
+  std::optional<HybridAutomaton> copy;
+  std::optional<HybridAutomaton> moved;
+  {
+    AutomatonBuilder b("copied");
+    b.location("a").states({"x"}).flow(unit_speed);
+    b.location("b").states({"x"}).flow(unit_speed).terminal();
+    b.edge("a", "b").on("go").when(Predicate::component_at_least("x ≥ 1", 0, 1.0)).priority(2);
+    b.initial("a", zero(1));
+    HybridAutomaton original = b.build();
+    copy.emplace(original);
+    HybridAutomaton temporary = original;
+    moved.emplace(std::move(temporary));
+  }  // the original and the temporary are gone
+  for (const HybridAutomaton* h : {&*copy, &*moved}) {
+    EXPECT_EQ(h->edge(0).label, "go");
+    EXPECT_EQ(h->edge(0).priority, 2);
+    const SimulationResult r = Simulator(*h, short_run(3.0)).run();
+    ASSERT_EQ(r.events.size(), 1u);
+    EXPECT_NEAR(r.events[0].time_s, 1.0, 1e-10);
+  }
+  HybridAutomaton assigned = *copy;
+  assigned = *moved;
+  EXPECT_EQ(assigned.edge(0).label, "go");
+  EXPECT_EQ(assigned.location(assigned.target(0)).name, "b");
+}
+
+// The fixed-point Adams method integrates a non-stiff flow like the Newton-based methods.
+TEST(Simulator, FixedPointAdamsLocatesTheSameCrossing) {
+  AutomatonBuilder b("fixed_point");
+  b.location("a").states({"x", "v"}).flow([](double, ConstStateRef x, StateRef xdot) { xdot << x[1], -9.81; });
+  b.location("b").states({"x", "v"}).flow(unit_speed).terminal();
+  b.edge("a", "b").on("ground").when(Predicate::component_at_most("x ≤ 0", 0, 0.0));
+  StateVector x0(2);
+  x0 << 10.0, 0.0;
+  b.initial("a", x0);
+  const HybridAutomaton h = b.build();
+  SimulationOptions o = short_run(3.0);
+  o.integrator = Integrator::kAdamsFixedPoint;
+  const SimulationResult r = Simulator(h, o).run();
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].time_s, std::sqrt(2.0 * 10.0 / 9.81), 1e-7);
+  EXPECT_EQ(r.statistics.jacobian_evaluations, 0);
 }
 
 TEST(Simulator, GuardFiresWhenTheLastConjunctBecomesTrue) {
