@@ -690,17 +690,25 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
 
   // Hazards and timeouts → abort (separate layout) or abort_docked (docked layout).
   const SafetyConfig& s = c.safety;
+  // From docking (magnet switching on, pegs moving, not yet captured) an abort releases the
+  // mechanism so that the male can back off; once captured the pair stays locked (abort_docked).
   auto hazard = [&](const char* from, const std::string& label, Predicate guard) {
     const bool docked = is_docked_location(from);
-    b.edge(from, docked ? loc::kAbortDocked : loc::kAbort)
-        .on(label)
+    const bool release = std::string(from) == loc::kDocking;
+    EdgeBuilder edge = b.edge(from, docked ? loc::kAbortDocked : loc::kAbort);
+    edge.on(label)
         .when(std::move(guard))
-        .reset([docked](double, ConstStateRef x, StateRef) {
+        .reset([docked, release](double, ConstStateRef x, StateRef d) {
           StateVector y = x;
           y[clock_index(docked)] = 0.0;
+          if (release) {
+            d[L::kMagnet] = 0.0;
+            d[L::kPegs] = 0.0;
+          }
           return y;
         })
         .priority(kHazardPriority);
+    if (release) edge.action("magnet_off").action("pegs_out");
   };
   const double cos_tilt = std::cos(s.max_tilt_rad);
   for (const char* from : {loc::kSeparated, loc::kStandby, loc::kApproach, loc::kDocking, loc::kSeparation}) {
