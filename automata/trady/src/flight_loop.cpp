@@ -16,15 +16,6 @@ struct FlightMemory {
   bool started = false;
 };
 
-EstimatedState estimate_from(const RigidBodyStateVector& measured) {
-  EstimatedState s;
-  s.position_m = measured.segment<3>(RigidBodyState::kPosition);
-  s.velocity_mps = measured.segment<3>(RigidBodyState::kVelocity);
-  s.attitude = attitude(measured).normalized();
-  s.body_rate_radps = measured.segment<3>(RigidBodyState::kAngularVelocity);
-  return s;
-}
-
 void check(const FlightLoopConfig& c) {
   auto fail = [&](const std::string& what) { throw std::invalid_argument("flight loop '" + c.name + "': " + what); };
   if (!c.controller) fail("no controller; set FlightLoopConfig::controller");
@@ -49,6 +40,15 @@ void check(const FlightLoopConfig& c) {
 }
 
 }  // namespace
+
+EstimatedState estimated_state(const RigidBodyStateVector& measured) {
+  EstimatedState s;
+  s.position_m = measured.segment<3>(RigidBodyState::kPosition);
+  s.velocity_mps = measured.segment<3>(RigidBodyState::kVelocity);
+  s.attitude = attitude(measured).normalized();
+  s.body_rate_radps = measured.segment<3>(RigidBodyState::kAngularVelocity);
+  return s;
+}
 
 Wrench delivered_wrench(const FlightLoopConfig& config, const Eigen::Ref<const Eigen::VectorXd>& thrusts_n) {
   Eigen::VectorXd delivered(thrusts_n.size());
@@ -98,7 +98,7 @@ HybridAutomaton make_flight_loop(const FlightLoopConfig& config) {
     normalize_attitude(tick.state.head<RigidBodyState::kSize>());
     const RigidBodyStateVector measured =
         corrupt_measurement(config.noise, tick.state.head<RigidBodyState::kSize>(), tick.random);
-    const EstimatedState estimate = estimate_from(measured);
+    const EstimatedState estimate = estimated_state(measured);
     const FlightTarget target = config.reference(tick.time_s);
     if (!memory.started) {
       memory.controller->initialize(estimate, target);

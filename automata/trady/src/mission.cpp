@@ -14,6 +14,7 @@
 #include "trady/dynamics/rigid_coupling.hpp"
 #include "trady/guards/docking_guards.hpp"
 #include "trady/robot/flight_control_law.hpp"
+#include "trady/robot/flight_loop.hpp"
 
 namespace trady {
 namespace {
@@ -48,15 +49,6 @@ FramePose c_frame(const Eigen::Ref<const Eigen::VectorXd>& body, const Eigen::Ma
   return pose;
 }
 
-EstimatedState estimate_from(const RigidBodyStateVector& measured) {
-  EstimatedState s;
-  s.position_m = measured.segment<3>(RigidBodyState::kPosition);
-  s.velocity_mps = measured.segment<3>(RigidBodyState::kVelocity);
-  s.attitude = attitude(measured).normalized();
-  s.body_rate_radps = measured.segment<3>(RigidBodyState::kAngularVelocity);
-  return s;
-}
-
 double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
 bool is_docked_location(const std::string& name) {
@@ -86,7 +78,6 @@ struct MissionMemory {
   double separation_distance_m = 0.0;
   double abort_start_s = 0.0;
   Eigen::Vector3d abort_female_start = Eigen::Vector3d::Zero();
-  Eigen::Vector3d abort_male_start = Eigen::Vector3d::Zero();
   double next_progress_s = 0.0;
   std::function<void(double, const std::string&)> progress;
   MissionLog log;
@@ -313,8 +304,8 @@ void control_tick(const MissionModel& m, Tick& tick) {
   RigidBodyStateVector male_meas = corrupt_measurement(c.disturbances.noise, male_true, tick.random);
   female_meas.segment<3>(RigidBodyState::kPosition) += c.female.position_bias_m;
   male_meas.segment<3>(RigidBodyState::kPosition) += c.male.position_bias_m;
-  const EstimatedState female_est = estimate_from(female_meas);
-  const EstimatedState male_est = estimate_from(male_meas);
+  const EstimatedState female_est = estimated_state(female_meas);
+  const EstimatedState male_est = estimated_state(male_meas);
 
   if (!memory.started) {
     memory.female_gust->reset(tick.random);
@@ -378,8 +369,8 @@ void control_tick(const MissionModel& m, Tick& tick) {
         female_meas.segment<3>(RigidBodyState::kVelocity) - female_true.segment<3>(RigidBodyState::kVelocity);
     pair_from_male.segment<3>(RigidBodyState::kVelocity) +=
         male_meas.segment<3>(RigidBodyState::kVelocity) - male_true.segment<3>(RigidBodyState::kVelocity);
-    const EstimatedState pf = estimate_from(pair_from_female);
-    const EstimatedState pm = estimate_from(pair_from_male);
+    const EstimatedState pf = estimated_state(pair_from_female);
+    const EstimatedState pm = estimated_state(pair_from_male);
     const FullyActuatedTarget target = pair_target(m, memory, name, tick.time_s, entered, pf);
     desired.head<kUnitRotors>() = memory.female_copy->update(pf, target).unclipped_thrusts_n;
     desired.tail<kUnitRotors>() = memory.male_copy->update(pm, target).unclipped_thrusts_n;
@@ -843,7 +834,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
     UnderActuatedController first = controller;
     const RigidBodyStateVector body = x0.segment<RigidBodyState::kSize>(offset);
     const UnderActuatedOutput out = first.update(
-        estimate_from(body), UnderActuatedTarget{u.start_position_m, Eigen::Vector3d::Zero(), u.start_yaw_rad});
+        estimated_state(body), UnderActuatedTarget{u.start_position_m, Eigen::Vector3d::Zero(), u.start_yaw_rad});
     x0.segment<kUnitRotors>(L::kSeparateThrusts + first_rotor) = out.thrusts_n;
   };
   take_off(*prototype.female, c.female, female_model, mm.female_rotors, L::kFemale, 0);

@@ -52,6 +52,10 @@ struct FlightLayout {
 ///         invalid motor, gust or noise parameters.
 HybridAutomaton make_flight_loop(const FlightLoopConfig& config);
 
+/// What a controller receives from a (measured) rigid-body state: position, velocity, the
+/// normalised attitude and the body rate.
+EstimatedState estimated_state(const RigidBodyStateVector& measured);
+
 /// The body-frame wrench the plant feels from actual thrusts λ (efficiency and counter torque
 /// included), for post-processing a trace.
 Wrench delivered_wrench(const FlightLoopConfig& config, const Eigen::Ref<const Eigen::VectorXd>& thrusts_n);
