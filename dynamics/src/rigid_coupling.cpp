@@ -130,6 +130,18 @@ RigidBodyStateVector part_state(const Eigen::Ref<const Eigen::VectorXd>& body, c
                                q_part, pose.linear().transpose() * omega);
 }
 
+RigidBodyStateVector body_state_from_part(const Eigen::Ref<const Eigen::VectorXd>& part,
+                                          const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q = checked_attitude(part, "body_state_from_part: part");
+  check_pose(pose, "body_state_from_part: pose");
+  const Eigen::Quaterniond q_body = (q * Eigen::Quaterniond(pose.linear()).normalized().conjugate()).normalized();
+  const Eigen::Matrix3d rotation = q_body.toRotationMatrix();
+  const Eigen::Vector3d omega = pose.linear() * angular_velocity(part);
+  const Eigen::Vector3d offset_world = rotation * pose.translation();
+  return make_rigid_body_state(position(part) - offset_world, velocity(part) - (rotation * omega).cross(offset_world),
+                               q_body, omega);
+}
+
 CaptureMisfit capture_misfit(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Isometry3d& pose_a,
                              const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Isometry3d& pose_b,
                              const Eigen::Ref<const Eigen::VectorXd>& merged) {

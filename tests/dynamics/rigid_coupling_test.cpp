@@ -3,7 +3,9 @@
 // and the error paths. Case counts and seeds: RC_PARAMS="max_success=N seed=S".
 
 #include <gtest/gtest.h>
+
 #include <rapidcheck/gtest.h>
+#include <random>
 
 #include <algorithm>
 #include <cmath>
@@ -271,6 +273,32 @@ TEST(RigidCoupling, RejectsMalformedInputsNamingTheArgument) {
   expect_throws_with([&] { part_state(x.head<10>(), pair.pose_a); }, "part_state: body must have 13 entries");
   expect_throws_with([&] { part_state(x, scaled); }, "part_state: pose");
   expect_throws_with([&] { capture_misfit(x, pair.pose_a, y, pair.pose_b, bad); }, "capture_misfit: merged");
+}
+
+}  // namespace
+}  // namespace trady
+
+namespace trady {
+namespace {
+
+// body_state_from_part inverts part_state for any body state and rigid pose.
+TEST(RigidCoupling, BodyStateFromPartInvertsPartState) {
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng) + 2.0).normalized();
+    const RigidBodyStateVector body =
+        make_rigid_body_state(Eigen::Vector3d(u(rng), u(rng), u(rng)), Eigen::Vector3d(u(rng), u(rng), u(rng)), q,
+                              Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), 1.0).normalized()).matrix();
+    pose.translation() = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 0.1 * u(rng));
+    const RigidBodyStateVector back = body_state_from_part(part_state(body, pose), pose);
+    RigidBodyStateVector expected = body;
+    if (attitude(back).coeffs().dot(attitude(body).coeffs()) < 0.0)
+      set_attitude(expected, Eigen::Quaterniond(-q.coeffs()));
+    EXPECT_LT((back - expected).cwiseAbs().maxCoeff(), 1e-12) << "case " << k << " (seed 20261215)";
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "trady/automata/simulation_options.hpp"
+#include "trady/automata/simulator.hpp"
 #include "trady/robot/mission.hpp"
 #include "trady/robot/mission_report.hpp"
 
@@ -165,6 +166,109 @@ TEST(Mission, SampledSemanticsGivesTheSameSequenceWithinOneControlPeriod) {
     previous = dt;
   }
   RecordProperty("largest_event_time_difference_s", std::to_string(largest));
+}
+
+// A mission driven in segments, as a test harness or an operator console would: run to a time, change
+// the inputs, run on.
+class SegmentedMission {
+ public:
+  explicit SegmentedMission(MissionConfig config)
+      : config_(std::move(config)),
+        automaton_(make_mission(config_)),
+        context_(ExecutionContext::initial(automaton_, config_.seed)) {}
+
+  void run_until(double t_s) {
+    SimulationOptions o = mission_simulation_options(config_);
+    o.end_time_s = t_s;
+    const SimulationResult r = Simulator(automaton_, o).run(context_);
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+    events_.insert(events_.end(), r.events.begin(), r.events.end());
+  }
+  MissionInputs& inputs() { return mission_inputs(context_); }
+  [[nodiscard]] std::string location() const { return automaton_.location(context_.location).name; }
+  [[nodiscard]] std::vector<std::string> labels() const {
+    std::vector<std::string> l;
+    for (const EventRecord& e : events_) l.push_back(e.label);
+    return l;
+  }
+  [[nodiscard]] const ExecutionContext& context() const { return context_; }
+  [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
+
+ private:
+  MissionConfig config_;
+  HybridAutomaton automaton_;
+  ExecutionContext context_;
+  std::vector<EventRecord> events_;
+};
+
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+TEST(MissionInputs, OperatorAssembleStartsEarlyAndAbortEndsInAbort) {
+  MissionConfig config = MissionConfig::paper_default();
+  config.timeline.assemble_at_s = 1000.0;  // only the operator starts it
+  SegmentedMission m(config);
+  m.run_until(1.0);
+  EXPECT_EQ(m.location(), loc::kSeparated);
+  m.inputs().assemble = true;
+  m.run_until(1.5);
+  ASSERT_TRUE(contains(m.labels(), "operator_assemble")) << joined(m.labels());
+  // The command takes effect at the next control tick (5 ms).
+  EXPECT_NEAR(m.events().front().time_s, 1.0, config.controllers.control_period_s + 1e-9);
+  m.run_until(6.0);
+  m.inputs().abort = true;
+  m.run_until(6.1);
+  EXPECT_EQ(m.location(), loc::kAbort) << joined(m.labels());
+  EXPECT_EQ(m.events().back().label, "operator_abort");
+  EXPECT_EQ(m.context().state[MissionLayout::kSeparateInputs + static_cast<int>(MissionInput::kAbort)], 0.0)
+      << "the latch is consumed by the jump";
+}
+
+TEST(MissionInputs, OperatorAbortWhileDockedKeepsThePairLocked) {
+  SegmentedMission m(MissionConfig::paper_default());
+  m.run_until(18.0);
+  ASSERT_EQ(m.location(), loc::kAssembled) << joined(m.labels());
+  m.inputs().abort = true;
+  m.run_until(20.0);
+  EXPECT_EQ(m.location(), loc::kAbortDocked) << joined(m.labels());
+  EXPECT_GT(m.context().discrete[MissionLayout::kMagnet], 0.5);
+  EXPECT_GT(m.context().discrete[MissionLayout::kPegs], 0.5);
+}
+
+TEST(MissionInputs, ServoFaultInDockingEndsByTimeout) {
+  SegmentedMission m(MissionConfig::paper_default());
+  m.inputs().servo_fault = true;
+  m.run_until(30.0);
+  EXPECT_FALSE(contains(m.labels(), "captured")) << joined(m.labels());
+  EXPECT_EQ(m.location(), loc::kAbort) << joined(m.labels());
+  EXPECT_EQ(m.events().back().label, "timeout") << joined(m.labels());
+}
+
+TEST(MissionInputs, ServoFaultInUndockingEndsLockedInAbortDocked) {
+  SegmentedMission m(MissionConfig::paper_default());
+  m.run_until(25.0);
+  ASSERT_EQ(m.location(), loc::kToUnit) << joined(m.labels());
+  m.inputs().servo_fault = true;
+  m.run_until(35.0);
+  EXPECT_FALSE(contains(m.labels(), "released")) << joined(m.labels());
+  EXPECT_EQ(m.location(), loc::kAbortDocked) << joined(m.labels());
+}
+
+TEST(MissionInputs, OperatorDisassembleAndSensorDropout) {
+  MissionConfig config = MissionConfig::paper_default();
+  config.timeline.hold_s = 1000.0;  // only the operator ends the hold
+  SegmentedMission m(config);
+  m.run_until(17.0);
+  ASSERT_EQ(m.location(), loc::kAssembled) << joined(m.labels());
+  m.inputs().sensor_dropout_ticks = 20;  // 0.1 s without new measurements
+  m.run_until(18.0);
+  EXPECT_EQ(m.location(), loc::kAssembled);
+  EXPECT_EQ(m.inputs().sensor_dropout_ticks, 0);
+  m.inputs().disassemble = true;
+  m.run_until(40.0);
+  EXPECT_TRUE(contains(m.labels(), "operator_disassemble")) << joined(m.labels());
+  EXPECT_EQ(m.location(), loc::kComplete) << joined(m.labels());
 }
 
 }  // namespace

@@ -80,6 +80,9 @@ struct MissionMemory {
   Eigen::Vector3d abort_female_start = Eigen::Vector3d::Zero();
   double next_progress_s = 0.0;
   std::function<void(double, const std::string&)> progress;
+  MissionInputs inputs;
+  RigidBodyStateVector last_female_measurement = RigidBodyStateVector::Zero();
+  RigidBodyStateVector last_male_measurement = RigidBodyStateVector::Zero();
   MissionLog log;
 
   MissionMemory clone_fresh() const {
@@ -106,6 +109,9 @@ struct MissionModel {
   RotorConfiguration female_rotors = RotorConfiguration::trady_unit();  // true, about each unit's CoG
   RotorConfiguration male_rotors = RotorConfiguration::trady_unit();
   DockingMechanismParameters mechanism;
+  // Each unit's CoG frame in the pair as the controllers' model has it (nominal masses).
+  Eigen::Isometry3d female_in_pair_nominal = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d male_in_pair_nominal = Eigen::Isometry3d::Identity();
   double mechanism_time_s = 0.0;  // magnet and pegs both engaged
   double settle_time_s = 0.0;     // W reaches the settle weight
   std::vector<std::string> location_names;
@@ -157,8 +163,9 @@ void separate_flow(const MissionModel& m, MagnetState magnet, double t, ConstSta
       r_wf.transpose() * (male.segment<3>(RigidBodyState::kVelocity) - female.segment<3>(RigidBodyState::kVelocity));
   Eigen::Vector3d mech = docking_mechanism_force(m.mechanism, rel, rel_rate, false);
   if (magnet == MagnetState::kEngaging) {
-    // The magnet's flux builds up while its servo turns it (magnet_time_s).
-    const double engaged = smoothstep(x[L::kSeparateClock] / m.config.mechanism.magnet_time_s);
+    // The magnet's flux builds up while its servo turns it (magnet_time_s); a faulty servo does not turn.
+    const bool stuck = x[L::kSeparateInputs + static_cast<int>(MissionInput::kServoFault)] > 0.5;
+    const double engaged = stuck ? 0.0 : smoothstep(x[L::kSeparateClock] / m.config.mechanism.magnet_time_s);
     if (engaged > 0.0) mech += engaged * (docking_mechanism_force(m.mechanism, rel, rel_rate, true) - mech);
   }
   const Eigen::Vector3d mech_world = r_wf * mech;
@@ -173,6 +180,7 @@ void separate_flow(const MissionModel& m, MagnetState magnet, double t, ConstSta
                           xdot.segment<L::kRotors>(L::kSeparateThrusts));
   xdot[L::kSeparateClock] = 1.0;
   xdot[L::kSeparateAssemblyClock] = 1.0;
+  xdot.segment<kMissionInputCount>(L::kSeparateInputs).setZero();
 }
 
 // ẋ of the docked layout: one rigid pair with eight rotors.
@@ -191,6 +199,7 @@ void docked_flow(const MissionModel& m, double t, ConstStateRef x, ConstStateRef
                           xdot.segment<L::kRotors>(L::kDockedThrusts));
   xdot[L::kDockedClock] = 1.0;
   xdot[L::kDockedAssemblyClock] = 1.0;
+  xdot.segment<kMissionInputCount>(L::kDockedInputs).setZero();
 }
 
 // A body state with a usable attitude: the validator probes resets with the zero state, whose
@@ -203,6 +212,9 @@ RigidBodyStateVector usable(const Eigen::Ref<const Eigen::VectorXd>& body) {
 
 int clock_index(bool docked) { return docked ? L::kDockedClock : L::kSeparateClock; }
 int assembly_clock_index(bool docked) { return docked ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock; }
+int input_index(bool docked, MissionInput input) {
+  return (docked ? L::kDockedInputs : L::kSeparateInputs) + static_cast<int>(input);
+}
 
 // --- the control tick ------------------------------------------------------------------------
 
@@ -304,6 +316,24 @@ void control_tick(const MissionModel& m, Tick& tick) {
   RigidBodyStateVector male_meas = corrupt_measurement(c.disturbances.noise, male_true, tick.random);
   female_meas.segment<3>(RigidBodyState::kPosition) += c.female.position_bias_m;
   male_meas.segment<3>(RigidBodyState::kPosition) += c.male.position_bias_m;
+  // Inputs: a sensor dropout holds the last measurements; operator commands and a servo fault
+  // become latches in the state, consumed by urgent edges after this tick.
+  MissionInputs& inputs = memory.inputs;
+  if (inputs.sensor_dropout_ticks > 0 && memory.started) {
+    --inputs.sensor_dropout_ticks;
+    female_meas = memory.last_female_measurement;
+    male_meas = memory.last_male_measurement;
+  }
+  memory.last_female_measurement = female_meas;
+  memory.last_male_measurement = male_meas;
+  auto latch = [&](MissionInput input, bool& request) {
+    if (request) tick.state[input_index(docked, input)] = 1.0;
+    request = false;
+  };
+  latch(MissionInput::kAssemble, inputs.assemble);
+  latch(MissionInput::kDisassemble, inputs.disassemble);
+  latch(MissionInput::kAbort, inputs.abort);
+  tick.state[input_index(docked, MissionInput::kServoFault)] = inputs.servo_fault ? 1.0 : 0.0;
   const EstimatedState female_est = estimated_state(female_meas);
   const EstimatedState male_est = estimated_state(male_meas);
 
@@ -357,18 +387,9 @@ void control_tick(const MissionModel& m, Tick& tick) {
 
   Eigen::Matrix<double, L::kRotors, 1> desired;
   if (memory.assembled_mode) {
-    const auto pair_true = tick.state.segment<RigidBodyState::kSize>(L::kPair);
     // Each unit estimates the pair from its own sensors (the units do not talk to each other).
-    RigidBodyStateVector pair_from_female = pair_true;
-    RigidBodyStateVector pair_from_male = pair_true;
-    pair_from_female.segment<3>(RigidBodyState::kPosition) +=
-        female_meas.segment<3>(RigidBodyState::kPosition) - female_true.segment<3>(RigidBodyState::kPosition);
-    pair_from_male.segment<3>(RigidBodyState::kPosition) +=
-        male_meas.segment<3>(RigidBodyState::kPosition) - male_true.segment<3>(RigidBodyState::kPosition);
-    pair_from_female.segment<3>(RigidBodyState::kVelocity) +=
-        female_meas.segment<3>(RigidBodyState::kVelocity) - female_true.segment<3>(RigidBodyState::kVelocity);
-    pair_from_male.segment<3>(RigidBodyState::kVelocity) +=
-        male_meas.segment<3>(RigidBodyState::kVelocity) - male_true.segment<3>(RigidBodyState::kVelocity);
+    const RigidBodyStateVector pair_from_female = body_state_from_part(female_meas, m.female_in_pair_nominal);
+    const RigidBodyStateVector pair_from_male = body_state_from_part(male_meas, m.male_in_pair_nominal);
     const EstimatedState pf = estimated_state(pair_from_female);
     const EstimatedState pm = estimated_state(pair_from_male);
     const FullyActuatedTarget target = pair_target(m, memory, name, tick.time_s, entered, pf);
@@ -425,6 +446,25 @@ Predicate assembly_clock_at_least(bool docked, double threshold_s, const std::st
   return Predicate::component_at_least(name, assembly_clock_index(docked), threshold_s);
 }
 
+Predicate servos_working(bool docked) {
+  return Predicate::component_at_most("docking servos working", input_index(docked, MissionInput::kServoFault), 0.5);
+}
+
+Predicate input_set(bool docked, MissionInput input, const std::string& name) {
+  return Predicate::component_at_least(name, input_index(docked, input), 0.5);
+}
+
+// A reset that restarts the location clock and clears the given input latch.
+ResetFunction consume(bool docked, MissionInput input, bool restart_assembly_clock = false) {
+  return [docked, input, restart_assembly_clock](double, ConstStateRef x, StateRef) {
+    StateVector y = x;
+    y[clock_index(docked)] = 0.0;
+    if (restart_assembly_clock) y[assembly_clock_index(docked)] = 0.0;
+    y[input_index(docked, input)] = 0.0;
+    return y;
+  };
+}
+
 }  // namespace
 
 MissionModels MissionModels::from(const MissionConfig& config) {
@@ -479,6 +519,8 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   mm.motors.time_constant_s = c.motor_time_constant_s;
   mm.motors.max_thrust_n = c.max_thrust_n;
   mm.motors.efficiency = efficiency;
+  mm.female_in_pair_nominal = cog_frame_in_pair(models.pair_nominal.female_pose, c.female.model);
+  mm.male_in_pair_nominal = cog_frame_in_pair(models.pair_nominal.male_pose, c.male.model);
   mm.female_rotors = models.female_truth.rotors_about_center_of_mass();
   mm.male_rotors = models.male_truth.rotors_about_center_of_mass();
   const MechanismConfig& mc = c.mechanism;
@@ -517,6 +559,9 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   for (auto* names : {&separate_names, &docked_names}) {
     names->push_back("clock");
     names->push_back("assembly_clock");
+    for (const char* n : {"input_assemble", "input_disassemble", "input_abort", "input_servo_fault"}) {
+      names->push_back(n);
+    }
   }
 
   // The flows.
@@ -580,6 +625,12 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
       })
       .urgent()
       .priority(kForwardPriority);
+  b.edge(loc::kSeparated, loc::kStandby)
+      .on("operator_assemble")
+      .when(input_set(false, MissionInput::kAssemble, "operator assemble"))
+      .reset(consume(false, MissionInput::kAssemble, true))
+      .urgent()
+      .priority(kForwardPriority);
   b.edge(loc::kStandby, loc::kApproach)
       .on("aligned")
       .when(alignment)
@@ -616,7 +667,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Capture: magnet and pegs engaged; the two bodies become one (momentum conserved).
   b.edge(loc::kDocking, loc::kToAssembled)
       .on("captured")
-      .when(clock_at_least(false, mm.mechanism_time_s, "mechanism engaged"))
+      .when(clock_at_least(false, mm.mechanism_time_s, "mechanism engaged") && servos_working(false))
       .reset([shared](double, ConstStateRef x, StateRef) {
         const MissionModels& m = shared->models;
         StateVector y(L::kDockedSize);
@@ -626,6 +677,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         y.segment<L::kRotors>(L::kDockedThrusts) = x.segment<L::kRotors>(L::kSeparateThrusts);
         y[L::kDockedClock] = 0.0;
         y[L::kDockedAssemblyClock] = x[L::kSeparateAssemblyClock];
+        y.segment<kMissionInputCount>(L::kDockedInputs) = x.segment<kMissionInputCount>(L::kSeparateInputs);
         return y;
       })
       .urgent()
@@ -642,6 +694,12 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
       .reset(restart_clock(true))
       .urgent()
       .priority(kForwardPriority);
+  b.edge(loc::kAssembled, loc::kToUnit)
+      .on("operator_disassemble")
+      .when(input_set(true, MissionInput::kDisassemble, "operator disassemble"))
+      .reset(consume(true, MissionInput::kDisassemble))
+      .urgent()
+      .priority(kForwardPriority);
   b.edge(loc::kToUnit, loc::kUndocking)
       .on("transition_done")
       .when(clock_at_least(true, mm.settle_time_s, "W settled"))
@@ -656,7 +714,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Release: pegs out and magnet off; the pair splits into two free units at rest relative to each other.
   b.edge(loc::kUndocking, loc::kSeparation)
       .on("released")
-      .when(clock_at_least(true, mm.mechanism_time_s, "mechanism released"))
+      .when(clock_at_least(true, mm.mechanism_time_s, "mechanism released") && servos_working(true))
       .reset([shared](double, ConstStateRef x, StateRef) {
         const MissionModels& m = shared->models;
         const RigidBodyStateVector pair = usable(x.segment<RigidBodyState::kSize>(L::kPair));
@@ -666,6 +724,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         y.segment<L::kRotors>(L::kSeparateThrusts) = x.segment<L::kRotors>(L::kDockedThrusts);
         y[L::kSeparateClock] = 0.0;
         y[L::kSeparateAssemblyClock] = x[L::kDockedAssemblyClock];
+        y.segment<kMissionInputCount>(L::kSeparateInputs) = x.segment<kMissionInputCount>(L::kDockedInputs);
         return y;
       })
       .urgent()
@@ -768,6 +827,27 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   hazard(loc::kApproach, "timeout", clock_at_least(false, s.approach_timeout_s, "approach timeout"));
   hazard(loc::kDocking, "timeout", clock_at_least(false, s.docking_timeout_s, "docking timeout"));
   hazard(loc::kSeparation, "timeout", clock_at_least(false, s.separation_timeout_s, "separation timeout"));
+  // A release that does not happen (a servo fault) ends in abort_docked, still locked.
+  hazard(loc::kUndocking, "timeout", clock_at_least(true, s.docking_timeout_s, "undocking timeout"));
+  // The operator's abort, from every location that is not an end.
+  for (const char* from : {loc::kSeparated, loc::kStandby, loc::kApproach, loc::kDocking, loc::kSeparation,
+                           loc::kToAssembled, loc::kAssembled, loc::kToUnit, loc::kUndocking}) {
+    const bool docked = is_docked_location(from);
+    const bool release = std::string(from) == loc::kDocking;
+    EdgeBuilder edge = b.edge(from, docked ? loc::kAbortDocked : loc::kAbort);
+    edge.on("operator_abort")
+        .when(input_set(docked, MissionInput::kAbort, "operator abort"))
+        .reset([release, clear = consume(docked, MissionInput::kAbort)](double t, ConstStateRef x, StateRef d) {
+          if (release) {
+            d[L::kMagnet] = 0.0;
+            d[L::kPegs] = 0.0;
+          }
+          return clear(t, x, d);
+        })
+        .urgent()
+        .priority(kHazardPriority);
+    if (release) edge.action("magnet_off").action("pegs_out");
+  }
   for (const char* from : {loc::kStandby, loc::kApproach, loc::kDocking}) {
     hazard(from, "assembly_timeout", assembly_clock_at_least(false, s.assembly_timeout_s, "assembly timeout"));
   }
@@ -848,6 +928,10 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
 }
 
 HybridAutomaton make_mission(const MissionConfig& config) { return HybridAutomaton::from_spec(mission_spec(config)); }
+
+MissionInputs& mission_inputs(ExecutionContext& context) {
+  return std::any_cast<MissionMemory&>(context.abstract_state).inputs;
+}
 
 const MissionLog& mission_log(const ExecutionContext& context) {
   return std::any_cast<const MissionMemory&>(context.abstract_state).log;

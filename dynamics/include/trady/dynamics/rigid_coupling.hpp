@@ -54,6 +54,12 @@ RigidBodyStateVector merge_rigid_bodies(const RigidBodyParameters& part_a, const
 ///         or a pose that is not a finite proper rigid transform.
 RigidBodyStateVector part_state(const Eigen::Ref<const Eigen::VectorXd>& body, const Eigen::Isometry3d& pose);
 
+/// The inverse of part_state(): the state of the body a part is rigidly attached to, from the part's
+/// state (e.g. what a unit of a docked pair infers about the pair from its own sensors):
+///   q_body = q ⊗ q(R_p)⁻¹,  ω_body = R_p ω,  r_body = r − R_body p,  v_body = v − (R_body ω_body) × (R_body p).
+/// @throws std::invalid_argument as part_state() does.
+RigidBodyStateVector body_state_from_part(const Eigen::Ref<const Eigen::VectorXd>& part, const Eigen::Isometry3d& pose);
+
 /// How far the parts were from the rigid configuration of a body state (a diagnostic for capture).
 struct CaptureMisfit {
   double position_m = 0.0;  ///< max over the parts of ‖r_i − r_i,rigid‖ [m]

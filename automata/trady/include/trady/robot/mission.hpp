@@ -33,19 +33,23 @@ namespace trady {
 
 /// Indices into the mission automaton's vectors.
 struct MissionLayout {
-  // Separate layout: [female 13 | male 13 | actual thrusts 8 | location clock | assembly clock].
+  // Separate layout: [female 13 | male 13 | actual thrusts 8 | location clock | assembly clock |
+  // inputs 4]. The inputs are latches the control tick sets from MissionInputs (0 or 1, no flow):
+  // operator assemble, disassemble, abort, and a docking-servo fault.
   static constexpr int kFemale = 0;
   static constexpr int kMale = 13;
   static constexpr int kSeparateThrusts = 26;
   static constexpr int kSeparateClock = 34;
   static constexpr int kSeparateAssemblyClock = 35;
-  static constexpr int kSeparateSize = 36;
-  // Docked layout: [pair 13 | actual thrusts 8 | location clock | assembly clock].
+  static constexpr int kSeparateInputs = 36;  ///< the MissionInput latches (kInputCount)
+  static constexpr int kSeparateSize = 40;
+  // Docked layout: [pair 13 | actual thrusts 8 | location clock | assembly clock | inputs 4].
   static constexpr int kPair = 0;
   static constexpr int kDockedThrusts = 13;
   static constexpr int kDockedClock = 21;
   static constexpr int kDockedAssemblyClock = 22;
-  static constexpr int kDockedSize = 23;
+  static constexpr int kDockedInputs = 23;
+  static constexpr int kDockedSize = 27;
   // Discrete variables: held rotor commands (after saturation), the desired thrusts before
   // saturation, each unit's gust force in {W}, the transition weight W of each unit, and the
   // mechanism's commanded state (1 engaged, 0 released).
@@ -60,6 +64,10 @@ struct MissionLayout {
   static constexpr int kDiscreteSize = 26;
   static constexpr int kRotors = 8;
 };
+
+/// The input latches, in layout order (offsets from kSeparateInputs / kDockedInputs).
+enum class MissionInput { kAssemble = 0, kDisassemble = 1, kAbort = 2, kServoFault = 3 };
+inline constexpr int kMissionInputCount = 4;
 
 /// Location names, in declaration order.
 namespace mission_location {
@@ -129,11 +137,31 @@ struct MissionLog {
   long control_ticks = 0;
 };
 
+/// What a test harness or an operator can do to a running mission between two simulation
+/// segments (`Simulator::run(context)` with a later end time). The control tick reads these at its
+/// next tick: the operator commands become latches in the state that urgent edges consume (so they
+/// take effect at the tick, in both guard semantics); the rest acts on the controllers.
+struct MissionInputs {
+  bool assemble = false;     ///< start the assembly now (separated → standby), besides the timeline
+  bool disassemble = false;  ///< start the disassembly now (assembled → to_unit), besides the timeline
+  bool abort = false;        ///< abort from any non-terminal location
+  /// The docking servos do not move while set: no capture in docking, no release in undocking (each
+  /// then ends by its timeout).
+  bool servo_fault = false;
+  /// For this many control ticks the controllers get no new measurement and hold the last one (the
+  /// FSM's guards keep reading motion capture).
+  long sensor_dropout_ticks = 0;
+};
+
 /// The mission automaton.
 /// @throws std::invalid_argument from MissionConfig::validate().
 HybridAutomaton make_mission(const MissionConfig& config);
 /// Its description before validation (to instrument or extend it, e.g. for profiling).
 AutomatonSpec mission_spec(const MissionConfig& config);
+
+/// The inputs of a run that uses `make_mission`'s abstract state (modify them between segments).
+/// @throws std::bad_any_cast if the context was not made from a mission automaton.
+MissionInputs& mission_inputs(ExecutionContext& context);
 
 /// The controllers' log of a run that used `make_mission`'s abstract state.
 /// @throws std::bad_any_cast if the context was not made from a mission automaton.
