@@ -5,9 +5,9 @@
 // and release of the docking mechanism, and Abort locations reached by hazards and timeouts.
 //
 // Locations and their continuous modes:
-//   separate layout (two free units, 36 states): separated, standby, approach, docking, separation,
+//   separate layout (two free units, 40 states): separated, standby, approach, docking, separation,
 //     complete (terminal), abort (terminal)
-//   docked layout (one rigid pair, 23 states): to_assembled, assembled, to_unit, undocking,
+//   docked layout (one rigid pair, 27 states): to_assembled, assembled, to_unit, undocking,
 //     abort_docked (terminal)
 // The controllers run as one periodic time event; which controller runs follows the location:
 // the units' under-actuated controllers in the separate layout and in to_unit / undocking (the paper
