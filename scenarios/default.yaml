@@ -111,3 +111,8 @@ safety:                        # hazards and timeouts that lead to Abort
   abort_descent_mps: 0.3
   abort_altitude_m: 0.5
   abort_retreat_m: 0.8
+
+# Operator commands and faults at given times, each applied at the first 5 ms control tick at or after
+# time_s: assemble, disassemble, abort, servo_fault, servo_repaired, dropout (ticks), push (ticks, unit,
+# force_n [N] in {W}), e.g. [{time_s: 9, command: push, ticks: 60, unit: male, force_n: [0, 3, 0]}].
+inputs: []

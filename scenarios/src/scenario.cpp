@@ -22,6 +22,26 @@
 namespace trady {
 namespace {
 
+// The scenario names of MissionCommand (the `inputs` list).
+constexpr std::pair<std::string_view, MissionCommand> kMissionCommandNames[] = {
+    {"assemble", MissionCommand::kAssemble},
+    {"disassemble", MissionCommand::kDisassemble},
+    {"abort", MissionCommand::kAbort},
+    {"servo_fault", MissionCommand::kServoFault},
+    {"servo_repaired", MissionCommand::kServoRepaired},
+    {"dropout", MissionCommand::kSensorDropout},
+    {"push", MissionCommand::kPush},
+};
+constexpr std::string_view kMissionCommands =
+    "assemble, disassemble, abort, servo_fault, servo_repaired, dropout, push";
+
+std::string command_name(MissionCommand command) {
+  for (const auto& [name, c] : kMissionCommandNames) {
+    if (c == command) return std::string(name);
+  }
+  return "abort";
+}
+
 std::string format_error(const std::string& file, int line, int column, const std::string& key,
                          const std::string& problem) {
   std::string text = file;
@@ -119,6 +139,7 @@ class Parser {
   bool boolean(const Entry& entry) const;
   std::string text(const Entry& entry) const;
   std::uint64_t whole_number(const Entry& entry) const;
+  MissionCommand mission_command(const Entry& entry) const;
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const Entry& entry);
   Eigen::VectorXd vector3(const Entry& entry) { return vector<3>(entry); }
@@ -217,6 +238,14 @@ bool Parser::boolean(const Entry& entry) const {
 std::string Parser::text(const Entry& entry) const {
   if (!entry.value.IsScalar()) fail(entry, "expected a string, got " + describe(entry.value));
   return entry.value.Scalar();
+}
+
+MissionCommand Parser::mission_command(const Entry& entry) const {
+  const std::string v = text(entry);
+  for (const auto& [name, command] : kMissionCommandNames) {
+    if (v == name) return command;
+  }
+  fail(entry, "unknown command '" + v + "'; expected one of " + std::string(kMissionCommands));
 }
 
 std::uint64_t Parser::whole_number(const Entry& entry) const {
@@ -547,7 +576,7 @@ MissionConfig Parser::parse(std::string_view yaml_text, const MissionConfig& bas
   }
   const Entries m =
       map(top, {"name", "seed", "semantics", "end_time_s", "terminal_dwell_s", "output_period_s", "solver", "units",
-                "motors", "controllers", "disturbances", "tolerances", "mechanism", "timeline", "safety"});
+                "motors", "controllers", "disturbances", "tolerances", "mechanism", "timeline", "safety", "inputs"});
   if (const Entry* e = find(m, "name")) c.name = text(*e);
   if (const Entry* e = find(m, "seed")) c.seed = whole_number(*e);
   if (const Entry* e = find(m, "semantics")) {
@@ -606,6 +635,30 @@ MissionConfig Parser::parse(std::string_view yaml_text, const MissionConfig& bas
   if (const Entry* e = find(m, "mechanism")) mechanism(*e, c.mechanism);
   if (const Entry* e = find(m, "timeline")) timeline(*e, c.timeline);
   if (const Entry* e = find(m, "safety")) safety(*e, c.safety);
+  if (const Entry* e = find(m, "inputs")) {
+    // The list replaces the base's inputs.
+    c.inputs.clear();
+    if (!e->value.IsNull()) {
+      for (const Entry& item : list(*e, std::nullopt, "inputs {time_s, command, ticks, unit, force_n}")) {
+        const Entries k = map(item, {"time_s", "command", "ticks", "unit", "force_n"});
+        TimedInput in;
+        read(k, "time_s", in.time_s);
+        if (const Entry* cmd = find(k, "command")) {
+          in.command = mission_command(*cmd);
+        } else {
+          fail(item, "missing key 'command'; expected one of " + std::string(kMissionCommands));
+        }
+        if (const Entry* t = find(k, "ticks")) in.ticks = static_cast<long>(whole_number(*t));
+        if (const Entry* u = find(k, "unit")) {
+          const std::string which = text(*u);
+          if (which != "female" && which != "male") fail(*u, "expected female or male, got '" + which + "'");
+          in.on_male = which == "male";
+        }
+        read(k, "force_n", in.force_n);
+        c.inputs.push_back(in);
+      }
+    }
+  }
 
   try {
     c.validate();
@@ -852,6 +905,23 @@ std::string to_yaml(const MissionConfig& c) {
     w.close();
   }
   w.close();
+
+  if (c.inputs.empty()) {
+    w.value("inputs", "[]");
+  } else {
+    w.open("inputs");
+    for (const TimedInput& i : c.inputs) {
+      std::string text = "{time_s: " + yaml_number(i.time_s) + ", command: " + command_name(i.command);
+      if (i.command == MissionCommand::kSensorDropout || i.command == MissionCommand::kPush) {
+        text += ", ticks: " + std::to_string(i.ticks);
+      }
+      if (i.command == MissionCommand::kPush) {
+        text += std::string(", unit: ") + (i.on_male ? "male" : "female") + ", force_n: " + yaml_list(i.force_n);
+      }
+      w.item(text + "}");
+    }
+    w.close();
+  }
 
   const DockingTolerances& t = c.tolerances;
   w.open("tolerances");

@@ -111,6 +111,19 @@ class Comparison {
     flag("seed", a.seed == b.seed, true);
     flag("semantics", a.semantics == b.semantics, true);
     flag("solver.method", a.integrator == b.integrator, true);
+    whole("inputs.size", static_cast<long long>(a.inputs.size()), static_cast<long long>(b.inputs.size()));
+    for (std::size_t i = 0; i < std::min(a.inputs.size(), b.inputs.size()); ++i) {
+      const std::string k = "inputs[" + std::to_string(i) + "]";
+      number(k + ".time_s", a.inputs[i].time_s, b.inputs[i].time_s);
+      flag(k + ".command", a.inputs[i].command == b.inputs[i].command, true);
+      const bool counted =
+          a.inputs[i].command == MissionCommand::kSensorDropout || a.inputs[i].command == MissionCommand::kPush;
+      if (counted) whole(k + ".ticks", a.inputs[i].ticks, b.inputs[i].ticks);
+      if (a.inputs[i].command == MissionCommand::kPush) {
+        flag(k + ".unit", a.inputs[i].on_male, b.inputs[i].on_male);
+        vector(k + ".force_n", a.inputs[i].force_n, b.inputs[i].force_n);
+      }
+    }
     number("end_time_s", a.end_time_s, b.end_time_s);
     number("terminal_dwell_s", a.terminal_dwell_s, b.terminal_dwell_s);
     number("output_period_s", a.output_period_s, b.output_period_s);
@@ -330,6 +343,10 @@ MissionConfig everything_changed() {
   d.interaction.range_m = 0.9;
   d.interaction.softening_m = 0.04;
   d.impulses = {{20.0, 0.3, true, Eigen::Vector3d(0, 2, 0)}, {25.5, 0.1, false, Eigen::Vector3d(-1, 0, 0.5)}};
+  c.inputs = {{4.0, MissionCommand::kPush, 60, false, Eigen::Vector3d(0.5, -1, 0)},
+              {6.5, MissionCommand::kSensorDropout, 20, true, Eigen::Vector3d::Zero()},
+              {9.0, MissionCommand::kServoFault, 0, true, Eigen::Vector3d::Zero()},
+              {30.0, MissionCommand::kAbort, 0, true, Eigen::Vector3d::Zero()}};
 
   c.tolerances = DockingTolerances::paper(0.65, 0.42);
   c.tolerances.alignment.half_width_m.y() = 0.03;
@@ -853,6 +870,31 @@ TEST(MissionConfigValidate, ComponentValidationsArePrefixedWithTheKey) {
   c = MissionConfig::paper_default();
   c.male.model.rotors = RotorConfiguration::from_angles({{0.1, 0, 0}}, {{0.1, 0.0}}, {1}, -0.011, 7.0);
   EXPECT_EQ(validation_message(c).rfind("units.male.rotors: a unit has exactly 4 rotors, got 1", 0), 0u);
+}
+
+TEST(ScenarioInputs, ParseAndReject) {
+  const MissionConfig c = parse_scenario(
+      "inputs:\n  - {time_s: 5, command: abort}\n  - {time_s: 2, command: push, ticks: 40, unit: female, "
+      "force_n: [0, 1, 0]}\n",
+      "inputs.yaml");
+  ASSERT_EQ(c.inputs.size(), 2u);
+  EXPECT_EQ(c.inputs[0].command, MissionCommand::kAbort);
+  EXPECT_EQ(c.inputs[1].command, MissionCommand::kPush);
+  EXPECT_EQ(c.inputs[1].ticks, 40);
+  EXPECT_FALSE(c.inputs[1].on_male);
+  try {
+    (void)parse_scenario("inputs:\n  - {time_s: 5, command: explode}\n", "bad.yaml");
+    FAIL() << "an unknown command must be rejected";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown command 'explode'"), std::string::npos) << e.what();
+  }
+  try {
+    (void)parse_scenario("inputs:\n  - {time_s: 5, command: dropout}\n", "bad.yaml");
+    FAIL() << "a dropout without ticks must be rejected";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("inputs[0].ticks"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "trady/robot/mission.hpp"
 
+#include <algorithm>
 #include <any>
 #include <chrono>
 #include <cmath>
@@ -81,6 +82,7 @@ struct MissionMemory {
   double next_progress_s = 0.0;
   std::function<void(double, const std::string&)> progress;
   MissionInputs inputs;
+  std::size_t next_timed_input = 0;  // into MissionModel::timed_inputs
   RigidBodyStateVector last_female_measurement = RigidBodyStateVector::Zero();
   RigidBodyStateVector last_male_measurement = RigidBodyStateVector::Zero();
   MissionLog log;
@@ -115,6 +117,7 @@ struct MissionModel {
   double mechanism_time_s = 0.0;  // magnet and pegs both engaged
   double settle_time_s = 0.0;     // W reaches the settle weight
   std::vector<std::string> location_names;
+  std::vector<TimedInput> timed_inputs;  // config.inputs in time order
 };
 
 Eigen::Vector3d impulse_force(const MissionConfig& c, double t, bool male) {
@@ -319,6 +322,10 @@ void control_tick(const MissionModel& m, Tick& tick) {
   // Inputs: a sensor dropout holds the last measurements; operator commands and a servo fault
   // become latches in the state, consumed by urgent edges after this tick.
   MissionInputs& inputs = memory.inputs;
+  while (memory.next_timed_input < m.timed_inputs.size() &&
+         m.timed_inputs[memory.next_timed_input].time_s <= tick.time_s) {
+    inputs.apply(m.timed_inputs[memory.next_timed_input++]);
+  }
   if (inputs.sensor_dropout_ticks > 0 && memory.started) {
     --inputs.sensor_dropout_ticks;
     female_meas = memory.last_female_measurement;
@@ -434,6 +441,10 @@ void control_tick(const MissionModel& m, Tick& tick) {
   if (clipped) ++memory.log.saturated_ticks;
   tick.discrete.segment<3>(L::kGustFemale) = memory.female_gust->force_n();
   tick.discrete.segment<3>(L::kGustMale) = memory.male_gust->force_n();
+  if (inputs.push_ticks > 0) {
+    --inputs.push_ticks;
+    tick.discrete.segment<3>(inputs.push_on_male ? L::kGustMale : L::kGustFemale) += inputs.push_n;
+  }
 }
 
 // --- guards ----------------------------------------------------------------------------------
@@ -536,6 +547,9 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   mm.mechanism.seat_damping_n_s_per_m = mc.seat_damping_n_s_per_m;
   validate(mm.mechanism);
   mm.mechanism_time_s = std::max(mc.magnet_time_s, mc.pegs_time_s);
+  mm.timed_inputs = c.inputs;
+  std::stable_sort(mm.timed_inputs.begin(), mm.timed_inputs.end(),
+                   [](const TimedInput& a, const TimedInput& b) { return a.time_s < b.time_s; });
   const double w = c.controllers.transition_settle_weight;
   mm.settle_time_s = (w / (1.0 - w)) / c.controllers.transition.rate_per_cycle * c.controllers.transition_cycle_s;
   mm.location_names = {loc::kSeparated,   loc::kStandby,   loc::kApproach, loc::kDocking,
@@ -928,6 +942,34 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
 }
 
 HybridAutomaton make_mission(const MissionConfig& config) { return HybridAutomaton::from_spec(mission_spec(config)); }
+
+void MissionInputs::apply(const TimedInput& input) {
+  switch (input.command) {
+    case MissionCommand::kAssemble:
+      assemble = true;
+      break;
+    case MissionCommand::kDisassemble:
+      disassemble = true;
+      break;
+    case MissionCommand::kAbort:
+      abort = true;
+      break;
+    case MissionCommand::kServoFault:
+      servo_fault = true;
+      break;
+    case MissionCommand::kServoRepaired:
+      servo_fault = false;
+      break;
+    case MissionCommand::kSensorDropout:
+      sensor_dropout_ticks = input.ticks;
+      break;
+    case MissionCommand::kPush:
+      push_ticks = input.ticks;
+      push_on_male = input.on_male;
+      push_n = input.force_n;
+      break;
+  }
+}
 
 MissionInputs& mission_inputs(ExecutionContext& context) {
   return std::any_cast<MissionMemory&>(context.abstract_state).inputs;

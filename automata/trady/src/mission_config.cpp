@@ -267,6 +267,14 @@ void MissionConfig::validate() const {
   }
   positive("end_time_s", end_time_s, "s");
   non_negative("terminal_dwell_s", terminal_dwell_s, "s");
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const TimedInput& in = inputs[i];
+    const std::string key = "inputs[" + std::to_string(i) + "]";
+    non_negative(key + ".time_s", in.time_s, "s");
+    const bool counted = in.command == MissionCommand::kSensorDropout || in.command == MissionCommand::kPush;
+    if (counted && in.ticks < 1) fail(key + ".ticks", "must be ≥ 1 control ticks for dropout and push");
+    if (in.command == MissionCommand::kPush && !in.force_n.allFinite()) fail(key + ".force_n", "must be finite [N]");
+  }
   positive("output_period_s", output_period_s, "s");
   require("solver.relative_tolerance", relative_tolerance, Edge::kOpen, 0.0, Edge::kOpen, 1.0, "");
   positive("solver.absolute_tolerance", absolute_tolerance);

@@ -151,6 +151,13 @@ struct MissionInputs {
   /// For this many control ticks the controllers get no new measurement and hold the last one (the
   /// FSM's guards keep reading motion capture).
   long sensor_dropout_ticks = 0;
+  /// A force on one unit for this many control ticks [N] in {W}, added to its gust.
+  long push_ticks = 0;
+  bool push_on_male = true;
+  Eigen::Vector3d push_n = Eigen::Vector3d::Zero();
+
+  /// Applies a scenario input (MissionConfig::inputs) as if set between segments.
+  void apply(const TimedInput& input);
 };
 
 /// The mission automaton.

@@ -51,6 +51,26 @@ struct GustImpulse {
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();  ///< in {W} [N]; added to the random gust
 };
 
+/// What an operator or a test harness does at a time (the scenario's `inputs` list). The control
+/// tick applies each one at its first tick at or after time_s, exactly as MissionInputs set between
+/// simulation segments (mission.hpp), so a sequence found by a stateful test replays from a file.
+enum class MissionCommand {
+  kAssemble,       ///< start the assembly (separated → standby)
+  kDisassemble,    ///< start the disassembly (assembled → to_unit)
+  kAbort,          ///< abort from any non-terminal location
+  kServoFault,     ///< the docking servos stop moving
+  kServoRepaired,  ///< they move again
+  kSensorDropout,  ///< the controllers get no new measurement for `ticks` control ticks
+  kPush,           ///< a force `force_n` on one unit for `ticks` control ticks
+};
+struct TimedInput {
+  double time_s = 0.0;  ///< ≥ 0 [s]
+  MissionCommand command = MissionCommand::kAbort;
+  long ticks = 0;                                     ///< kSensorDropout, kPush: ≥ 1
+  bool on_male = true;                                ///< kPush: which unit
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();  ///< kPush: in {W} [N]
+};
+
 struct DisturbanceConfig {
   GustParameters gust;                ///< each unit's own Ornstein–Uhlenbeck gust (independent streams)
   SensorNoiseParameters noise;        ///< motion capture and IMU noise seen by the controllers (not the guards)
@@ -138,6 +158,8 @@ struct MissionConfig {
   MechanismConfig mechanism;
   TimelineConfig timeline;
   SafetyConfig safety;
+  /// Operator commands and faults at given times, applied in time order.
+  std::vector<TimedInput> inputs;
 
   // Simulation.
   GuardSemantics semantics = GuardSemantics::kContinuous;
