@@ -9,8 +9,9 @@ add_executable(trady
   rotors_command.cpp
   scenario_command.cpp
   simulate_command.cpp
-  text_table.cpp)
+  text_table.cpp
+  verify_command.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(trady PRIVATE trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(trady PRIVATE trady::verification trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS trady RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

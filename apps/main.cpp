@@ -1,5 +1,5 @@
 // The `trady` command-line tool: the shipped examples and their graphs, the rotor configuration,
-// the closed-loop flight experiments, and assembly/disassembly missions from YAML scenarios.
+// the closed-loop flight experiments, assembly/disassembly missions from YAML scenarios and their verification.
 
 #include <exception>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "rotors_command.hpp"
 #include "scenario_command.hpp"
 #include "simulate_command.hpp"
+#include "verify_command.hpp"
 
 #ifndef TRADY_VERSION
 #define TRADY_VERSION "unknown"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   CLI::App* simulate = trady::cli::add_simulate_command(app, simulate_options);
   trady::cli::ScenarioCommandOptions scenario_options;
   const trady::cli::ScenarioCommand scenario = trady::cli::add_scenario_command(app, scenario_options);
+  trady::cli::VerifyCommandOptions verify_options;
+  CLI::App* verify = trady::cli::add_verify_command(app, verify_options);
 
   try {
     app.parse(argc, argv);
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     if (simulate->parsed()) return trady::cli::run_simulate_command(simulate_options, std::cout, std::cerr);
     if (scenario.show->parsed()) return trady::cli::run_scenario_show(std::cout);
     if (scenario.check->parsed()) return trady::cli::run_scenario_check(scenario_options, std::cout);
+    if (verify->parsed()) return trady::cli::run_verify_command(verify_options, std::cout, std::cerr);
   } catch (const std::invalid_argument& e) {
     std::cerr << "trady: error: " << e.what() << '\n';
     return 2;

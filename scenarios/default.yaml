@@ -6,7 +6,7 @@
 name: default
 seed: 1                        # of every random stream of the run
 semantics: continuous          # continuous: guards by rootfinding | sampled: checked at position_period_s ticks
-end_time_s: 60
+end_time_s: 120
 terminal_dwell_s: 2            # keep simulating this long after Complete or Abort
 output_period_s: 0.01          # trace samples
 solver: {method: adams_fixed_point, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}   # CVODE (adams_fixed_point, adams or bdf)

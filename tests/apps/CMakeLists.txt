@@ -150,3 +150,19 @@ if(TRADY_GNUPLOT)
   trady_add_cli_test(simulate_writes_plots ARGS simulate|--out|${plot_out}|--end-time|6|--quiet EXIT 4
                      REGEX "wrote plots" CLEAN_DIR ${plot_out} FILES ${plot_files})
 endif()
+
+# trady verify: a short Monte Carlo campaign writes its three files; a mode is required.
+set(verify_out ${CMAKE_CURRENT_BINARY_DIR}/verify_out)
+trady_add_cli_test(verify_campaign_writes_reports
+                   ARGS verify|--runs|4|--seed|1|--jobs|2|--out|${verify_out}|--no-plots
+                   REGEX "campaign: 4 runs of 'default'.*assembly \\(captured\\).*is P\\(assembly\\) ≥ 0\\.85\\?.*throughput: "
+                   CLEAN_DIR ${verify_out}
+                   FILES ${verify_out}/report.md|${verify_out}/report.json|${verify_out}/runs.csv
+                   JSON_FILES ${verify_out}/report.json
+                   ABSENT ${verify_out}/.report.json.tmp|${verify_out}/docking_times.gp
+                   TIMEOUT 120)
+trady_add_cli_test(verify_zero_runs ARGS verify|--runs|0 EXIT 2 REGEX "trady: error: --runs must be at least 1")
+trady_add_cli_test(verify_needs_a_mode ARGS verify EXIT 2 REGEX "trady: error: verify needs a mode: --runs N")
+trady_add_cli_test(verify_bad_theta ARGS verify|--runs|2|--theta|0.99 EXIT 2 REGEX "trady: error: --theta must be in")
+trady_add_cli_test(verify_bad_scenario ARGS verify|--runs|2|${bad_scenarios}/negative_mass.yaml EXIT 2
+                   REGEX "negative_mass\\.yaml:5:[0-9]+: units\\.male\\.mass_kg")

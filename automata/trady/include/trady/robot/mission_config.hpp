@@ -163,7 +163,10 @@ struct MissionConfig {
 
   // Simulation.
   GuardSemantics semantics = GuardSemantics::kContinuous;
-  double end_time_s = 60.0;       ///< > 0 [s]
+  /// > 0 [s]. Longer than the assemble command plus the assembly timeout plus the hold, the two
+  /// transitions and the separation timeout, so that a slow mission ends in complete or abort, not
+  /// by the clock (a finished one stops terminal_dwell_s after reaching its end).
+  double end_time_s = 120.0;
   double terminal_dwell_s = 2.0;  ///< keep simulating this long after Complete or Abort [s] (≥ 0)
   double output_period_s = 0.01;  ///< trace sample period [s] (> 0)
   /// CVODE's method. The 200 Hz controller restarts the solver every 5 ms, so steps are short and

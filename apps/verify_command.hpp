@@ -1,0 +1,42 @@
+#pragma once
+// `trady verify`: verification of the TRADY mission. The option that names a mode selects it:
+//   --runs N   a Monte Carlo campaign of N missions around a scenario (success rates with
+//              confidence intervals, consistency with the paper, an SPRT, docking times, failures)
+// Without a mode the command fails with a usage error (exit 2).
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace trady::cli {
+
+struct VerifyCommandOptions {
+  std::string scenario_path;  ///< empty: the embedded default scenario
+  // Mode: Monte Carlo campaign.
+  std::optional<long> runs;          ///< --runs N selects the campaign
+  std::uint64_t seed = 1;            ///< campaign seed: every run's draw and mission seed derive from it
+  int jobs = 1;                      ///< worker threads (0: one per hardware thread)
+  double theta = 0.85;               ///< the SPRT's question "is P(assembly) ≥ θ?"
+  std::optional<double> end_time_s;  ///< overrides the scenario's end_time_s [s]
+  std::string output_directory;      ///< empty: print the report only
+  bool quiet = false;                ///< no progress lines on stderr
+  bool no_plots = false;             ///< with --out: skip the gnuplot docking-time histogram
+};
+
+/// Registers the `verify` subcommand; parsed values land in `options`.
+CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options);
+
+/// Runs the chosen mode and prints its report to `out` (progress to `err`). Returns 0 when it ran,
+/// whatever the success rate.
+/// @throws std::invalid_argument for no mode, a bad option or scenario; std::runtime_error when the
+///         output files cannot be written.
+int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The command line that reproduces a campaign's results (the options that change them):
+/// "trady verify --runs N --seed S [--theta θ] [--end-time T] [SCENARIO]". Written into report.md.
+std::string campaign_command_line(const VerifyCommandOptions& options);
+
+}  // namespace trady::cli

@@ -1,0 +1,7 @@
+trady_add_test(verification_statistics_test SOURCES statistics_test.cpp LIBS trady::verification)
+trady_add_test(verification_campaign_test SOURCES campaign_test.cpp LIBS trady::verification)
+trady_add_test(verification_graph_checks_test SOURCES graph_checks_test.cpp LIBS trady::verification)
+trady_add_test(verification_guard_properties_test SOURCES guard_properties_test.cpp LIBS trady::verification)
+trady_add_test(verification_determinism_property_test SOURCES determinism_property_test.cpp LIBS trady::verification)
+# Stateful property tests of the mission (rc::state); case counts from RC_PARAMS.
+trady_add_test(verification_mission_stateful_test SOURCES mission_stateful_test.cpp LIBS trady::verification trady::scenarios)
