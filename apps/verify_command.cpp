@@ -21,6 +21,7 @@
 #include "text_table.hpp"
 #include "trady/verification/campaign.hpp"
 #include "trady/verification/campaign_report.hpp"
+#include "trady/verification/graph_checks.hpp"
 
 namespace trady::cli {
 namespace {
@@ -336,6 +337,9 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
   sub->add_option("SCENARIO", options.scenario_path,
                   "Scenario file (YAML; see `trady scenario show`); default: the embedded default scenario")
       ->type_name("");
+  sub->add_flag("--graph", options.graph,
+                "Check the discrete graph of the scenario's automaton (Boost.Graph): every location reachable, no "
+                "deadlock but the terminal locations, every cycle left by a timeout, Abort reachable");
   CLI::Option_group* campaign = sub->add_option_group("campaign", "Monte Carlo campaign (mode: --runs N)");
   campaign
       ->add_option_function<long>(
@@ -367,7 +371,8 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
   campaign->add_flag("--quiet", options.quiet, "No progress lines on stderr");
   campaign->add_flag("--no-plots", options.no_plots, "With --out: do not run gnuplot");
   sub->footer(
-      "A mode is required: --runs N runs a Monte Carlo campaign around the scenario and reports assembly and\n"
+      "A mode is required: --graph prints the graph checks (exit 1 if one fails); --runs N runs a Monte Carlo campaign "
+      "around the scenario and reports assembly and\n"
       "disassembly success with Wilson and Clopper–Pearson 95 % intervals, their consistency with the paper's\n"
       "13/15 and 15/15, an SPRT for P(assembly) ≥ θ, docking times and failures by cause.\n"
       "Exit codes: 0 the verification ran (whatever the success rate); 2 a usage error, a bad scenario or an\n"
@@ -376,9 +381,15 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
 }
 
 int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.graph) {
+    const MissionConfig config = load_mission_config(options.scenario_path, ScenarioOverrides{});
+    const GraphCheckReport report = check_graph(make_mission(config));
+    out << "graph checks of the mission automaton of '" << config.name << "':\n" << format_graph_check_table(report);
+    if (!options.runs) return report.all_passed() ? 0 : 1;
+  }
   if (options.runs) return run_campaign_mode(options, out, err);
   throw std::invalid_argument(
-      "verify needs a mode: --runs N for a Monte Carlo campaign of N missions (see trady "
+      "verify needs a mode: --graph for the graph checks, --runs N for a Monte Carlo campaign of N missions (see trady "
       "verify --help)");
 }
 

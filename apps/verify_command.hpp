@@ -1,5 +1,6 @@
 #pragma once
 // `trady verify`: verification of the TRADY mission. The option that names a mode selects it:
+//   --graph    the graph checks of the mission automaton, as a table
 //   --runs N   a Monte Carlo campaign of N missions around a scenario (success rates with
 //              confidence intervals, consistency with the paper, an SPRT, docking times, failures)
 // Without a mode the command fails with a usage error (exit 2).
@@ -15,6 +16,9 @@ namespace trady::cli {
 
 struct VerifyCommandOptions {
   std::string scenario_path;  ///< empty: the embedded default scenario
+  /// Mode: the graph checks of the scenario's automaton (reachability, deadlocks, cycles with a
+  /// timeout exit, Abort reachable), printed as a table; exit 1 when a check fails.
+  bool graph = false;
   // Mode: Monte Carlo campaign.
   std::optional<long> runs;          ///< --runs N selects the campaign
   std::uint64_t seed = 1;            ///< campaign seed: every run's draw and mission seed derive from it

@@ -166,3 +166,4 @@ trady_add_cli_test(verify_needs_a_mode ARGS verify EXIT 2 REGEX "trady: error: v
 trady_add_cli_test(verify_bad_theta ARGS verify|--runs|2|--theta|0.99 EXIT 2 REGEX "trady: error: --theta must be in")
 trady_add_cli_test(verify_bad_scenario ARGS verify|--runs|2|${bad_scenarios}/negative_mass.yaml EXIT 2
                    REGEX "negative_mass\\.yaml:5:[0-9]+: units\\.male\\.mass_kg")
+trady_add_cli_test(verify_graph_checks_pass ARGS verify|--graph REGEX "every location reachable.*pass|0 failed")
