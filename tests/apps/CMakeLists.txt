@@ -162,7 +162,7 @@ trady_add_cli_test(verify_campaign_writes_reports
                    ABSENT ${verify_out}/.report.json.tmp|${verify_out}/docking_times.gp
                    TIMEOUT 120)
 trady_add_cli_test(verify_zero_runs ARGS verify|--runs|0 EXIT 2 REGEX "trady: error: --runs must be at least 1")
-trady_add_cli_test(verify_needs_a_mode ARGS verify EXIT 2 REGEX "trady: error: verify needs a mode: --runs N")
+trady_add_cli_test(verify_needs_a_mode ARGS verify EXIT 2 REGEX "trady: error: verify needs a mode: --graph .*--runs N")
 trady_add_cli_test(verify_bad_theta ARGS verify|--runs|2|--theta|0.99 EXIT 2 REGEX "trady: error: --theta must be in")
 trady_add_cli_test(verify_bad_scenario ARGS verify|--runs|2|${bad_scenarios}/negative_mass.yaml EXIT 2
                    REGEX "negative_mass\\.yaml:5:[0-9]+: units\\.male\\.mass_kg")

@@ -5,3 +5,4 @@ trady_add_test(verification_guard_properties_test SOURCES guard_properties_test.
 trady_add_test(verification_determinism_property_test SOURCES determinism_property_test.cpp LIBS trady::verification)
 # Stateful property tests of the mission (rc::state); case counts from RC_PARAMS.
 trady_add_test(verification_mission_stateful_test SOURCES mission_stateful_test.cpp LIBS trady::verification trady::scenarios)
+trady_add_test(verification_switching_contract_property_test SOURCES switching_contract_property_test.cpp LIBS trady::verification)

@@ -365,8 +365,16 @@ void control_tick(const MissionModel& m, Tick& tick) {
   // The switching section: a change of controller, with integral carry-over (sec. System Switching).
   const bool want_assembled = uses_assembled_controller(name);
   bool switched = false;
+  SwitchRecord record;
   if (want_assembled != memory.assembled_mode) {
     switched = true;
+    auto integrals = [&](bool assembled) {
+      return assembled ? std::array{memory.female_copy->export_integrals().position_accel_mps2,
+                                    memory.male_copy->export_integrals().position_accel_mps2}
+                       : std::array{memory.female->export_integrals().position_accel_mps2,
+                                    memory.male->export_integrals().position_accel_mps2};
+    };
+    record.position_integral_before_mps2 = integrals(memory.assembled_mode);
     const Eigen::Matrix3d female_rot = m.models.female_in_pair.rotation();
     const Eigen::Matrix3d male_rot = m.models.male_in_pair.rotation();
     if (want_assembled) {
@@ -390,6 +398,7 @@ void control_tick(const MissionModel& m, Tick& tick) {
     memory.female_transition->start(before_female);
     memory.male_transition->start(before_male);
     memory.assembled_mode = want_assembled;
+    record.position_integral_after_mps2 = integrals(memory.assembled_mode);
   }
 
   Eigen::Matrix<double, L::kRotors, 1> desired;
@@ -424,8 +433,12 @@ void control_tick(const MissionModel& m, Tick& tick) {
   desired.head<kUnitRotors>() = memory.female_transition->apply(desired.head<kUnitRotors>());
   desired.tail<kUnitRotors>() = memory.male_transition->apply(desired.tail<kUnitRotors>());
   if (switched) {
-    memory.log.switches.push_back(
-        SwitchRecord{tick.time_s, memory.assembled_mode, before_female + before_male, raw_total, desired.sum()});
+    record.time_s = tick.time_s;
+    record.to_assembled = memory.assembled_mode;
+    record.total_before_n = before_female + before_male;
+    record.total_new_raw_n = raw_total;
+    record.total_new_applied_n = desired.sum();
+    memory.log.switches.push_back(record);
   }
 
   tick.discrete.segment<L::kRotors>(L::kDesired) = desired;

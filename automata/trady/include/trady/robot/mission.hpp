@@ -15,6 +15,7 @@
 // assembled and abort_docked. A change of controller happens at the first control tick after the
 // jump, with the integral carry-over and the thrust transition (equation:trans_lambda).
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -126,6 +127,10 @@ struct SwitchRecord {
   double total_before_n = 0.0;       ///< Σλ of the last commands before the switch (S_unit or S_assem) [N]
   double total_new_raw_n = 0.0;      ///< Σλ the new controller asked for at its first tick [N]
   double total_new_applied_n = 0.0;  ///< Σλ after the transition scaling, before saturation [N]
+  /// Each unit's position integral term Ki∫e (female, male) [m/s²] in {W}: exported by the old
+  /// controller just before the switch, and held by the new one just after the carry-over.
+  std::array<Eigen::Vector3d, 2> position_integral_before_mps2{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> position_integral_after_mps2{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 /// What the controllers logged during a run (kept in the run's abstract state).
