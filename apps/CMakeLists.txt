@@ -10,7 +10,8 @@ add_executable(trady
   scenario_command.cpp
   simulate_command.cpp
   text_table.cpp
-  verify_command.cpp)
+  verify_command.cpp
+  falsify_command.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(trady PRIVATE trady::verification trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)

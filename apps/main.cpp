@@ -9,6 +9,7 @@
 
 #include "example_command.hpp"
 #include "experiment_command.hpp"
+#include "falsify_command.hpp"
 #include "graph_command.hpp"
 #include "rotors_command.hpp"
 #include "scenario_command.hpp"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
   const trady::cli::ScenarioCommand scenario = trady::cli::add_scenario_command(app, scenario_options);
   trady::cli::VerifyCommandOptions verify_options;
   CLI::App* verify = trady::cli::add_verify_command(app, verify_options);
+  trady::cli::FalsifyCommandOptions falsify_options;
+  CLI::App* falsify = trady::cli::add_falsify_command(app, falsify_options);
 
   try {
     app.parse(argc, argv);
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     if (scenario.show->parsed()) return trady::cli::run_scenario_show(std::cout);
     if (scenario.check->parsed()) return trady::cli::run_scenario_check(scenario_options, std::cout);
     if (verify->parsed()) return trady::cli::run_verify_command(verify_options, std::cout, std::cerr);
+    if (falsify->parsed()) return trady::cli::run_falsify_command(falsify_options, std::cout);
   } catch (const std::invalid_argument& e) {
     std::cerr << "trady: error: " << e.what() << '\n';
     return 2;

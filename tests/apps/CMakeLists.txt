@@ -167,3 +167,6 @@ trady_add_cli_test(verify_bad_theta ARGS verify|--runs|2|--theta|0.99 EXIT 2 REG
 trady_add_cli_test(verify_bad_scenario ARGS verify|--runs|2|${bad_scenarios}/negative_mass.yaml EXIT 2
                    REGEX "negative_mass\\.yaml:5:[0-9]+: units\\.male\\.mass_kg")
 trady_add_cli_test(verify_graph_checks_pass ARGS verify|--graph REGEX "every location reachable.*pass|0 failed")
+trady_add_cli_test(falsify_unknown_spec ARGS falsify|--spec|fast EXIT 2 REGEX "unknown specification 'fast'")
+trady_add_cli_test(falsify_altitude_short ARGS falsify|--evaluations|4|--restarts|1|--limit|0.5|--out|${CMAKE_CURRENT_BINARY_DIR}/falsify_out
+                   EXIT 0 REGEX "not violated" FILES ${CMAKE_CURRENT_BINARY_DIR}/falsify_out/worst_case.yaml)
