@@ -11,8 +11,14 @@ add_executable(trady
   simulate_command.cpp
   text_table.cpp
   verify_command.cpp
-  falsify_command.cpp)
+  falsify_command.cpp
+  campaign_mpi.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(trady PRIVATE trady::verification trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11)
+if(MPI_CXX_FOUND)
+  # `mpirun -np K trady verify --runs N --mpi` (OpenMPI from Debian); without it --mpi reports an error.
+  target_compile_definitions(trady PRIVATE TRADY_HAVE_MPI)
+  target_link_libraries(trady PRIVATE MPI::MPI_CXX)
+endif()
 install(TARGETS trady RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign_mpi.hpp"
 #include "mission_outputs.hpp"
 #include "mission_plots.hpp"
 #include "simulate_command.hpp"
@@ -297,7 +298,14 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
     printer.emplace(err, &err == &std::cerr && ::isatty(STDERR_FILENO) == 1);
     campaign.progress = [&printer](long done, long total) { (*printer)(done, total); };
   }
-  const CampaignResult result = run_campaign(base, campaign);
+  CampaignResult result;
+  if (options.mpi) {
+    std::optional<CampaignResult> merged = run_campaign_mpi(base, campaign);
+    if (!merged) return 0;  // not rank 0: rank 0 reports
+    result = std::move(*merged);
+  } else {
+    result = run_campaign(base, campaign);
+  }
   printer.reset();  // ends an open terminal line
   const CampaignReport report = make_report(result, options.theta);
   print_report(out, report, options.scenario_path);
@@ -368,6 +376,9 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
                    "Write report.md, report.json, runs.csv and the docking-time histogram into this directory "
                    "(created if missing)")
       ->type_name("DIR");
+  campaign->add_flag("--mpi", options.mpi,
+                     "Shard the runs across the ranks of `mpirun -np K trady verify …`; rank 0 prints and writes the "
+                     "same report as one process (needs a build with MPI)");
   campaign->add_flag("--quiet", options.quiet, "No progress lines on stderr");
   campaign->add_flag("--no-plots", options.no_plots, "With --out: do not run gnuplot");
   sub->footer(

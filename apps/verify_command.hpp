@@ -28,6 +28,7 @@ struct VerifyCommandOptions {
   std::string output_directory;      ///< empty: print the report only
   bool quiet = false;                ///< no progress lines on stderr
   bool no_plots = false;             ///< with --out: skip the gnuplot docking-time histogram
+  bool mpi = false;                  ///< shard the runs across MPI ranks (under mpirun); rank 0 reports
 };
 
 /// Registers the `verify` subcommand; parsed values land in `options`.

@@ -9,6 +9,7 @@ packages=(
   libsundials-dev libeigen3-dev libnlopt-cxx-dev libboost-graph-dev
   libgtest-dev librapidcheck-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   gnuplot-nox
+  openmpi-bin libopenmpi-dev  # trady verify --mpi
   clang-format  # Debian 12: depends on clang-format-14 and provides /usr/bin/clang-format
 )
 

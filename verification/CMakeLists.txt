@@ -10,6 +10,7 @@ trady_add_library(verification
     src/fsm_properties.cpp
     src/mission_harness.cpp
     src/falsification.cpp
+    src/run_record_codec.cpp
   PUBLIC_DEPS trady::robot
   # Boost.Math (header-only: the inverse incomplete beta and the normal quantile) comes with the
   # Boost headers already required for Boost.Graph; Threads for the campaign's worker threads.

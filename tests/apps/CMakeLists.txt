@@ -170,3 +170,10 @@ trady_add_cli_test(verify_graph_checks_pass ARGS verify|--graph REGEX "every loc
 trady_add_cli_test(falsify_unknown_spec ARGS falsify|--spec|fast EXIT 2 REGEX "unknown specification 'fast'")
 trady_add_cli_test(falsify_altitude_short ARGS falsify|--evaluations|4|--restarts|1|--limit|0.5|--out|${CMAKE_CURRENT_BINARY_DIR}/falsify_out
                    EXIT 0 REGEX "not violated" FILES ${CMAKE_CURRENT_BINARY_DIR}/falsify_out/worst_case.yaml)
+# Two MPI ranks give the same campaign report as one process (needs OpenMPI; run as root in CI).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli_verify_mpi_two_ranks
+           COMMAND ${CMAKE_COMMAND} -DTRADY=$<TARGET_FILE:trady> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_campaign.cmake)
+  set_tests_properties(cli_verify_mpi_two_ranks PROPERTIES LABELS "cli" TIMEOUT 120)
+endif()
