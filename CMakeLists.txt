@@ -25,11 +25,12 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# RapidCheck: the verification library's stateful properties (also run by `trady verify --properties`).
+find_package(rapidcheck REQUIRED)
 # Optional: distributed Monte Carlo campaigns (`trady verify --mpi`).
 find_package(MPI COMPONENTS CXX QUIET)
 if(TRADY_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  find_package(rapidcheck REQUIRED)
 endif()
 
 add_subdirectory(guards)

@@ -23,6 +23,9 @@
 #include "trady/verification/campaign.hpp"
 #include "trady/verification/campaign_report.hpp"
 #include "trady/verification/graph_checks.hpp"
+#include "trady/verification/mission_properties.hpp"
+
+#include <rapidcheck.h>
 
 namespace trady::cli {
 namespace {
@@ -348,6 +351,10 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
   sub->add_flag("--graph", options.graph,
                 "Check the discrete graph of the scenario's automaton (Boost.Graph): every location reachable, no "
                 "deadlock but the terminal locations, every cycle left by a timeout, Abort reachable");
+  sub->add_flag("--properties", options.properties,
+                "Run the stateful property of the mission (random command sequences; FSM invariants after every "
+                "command; failures shrunk and written as a scenario)");
+  sub->add_option("--cases", options.cases, "--properties: number of random command sequences")->capture_default_str();
   CLI::Option_group* campaign = sub->add_option_group("campaign", "Monte Carlo campaign (mode: --runs N)");
   campaign
       ->add_option_function<long>(
@@ -398,9 +405,30 @@ int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, s
     out << "graph checks of the mission automaton of '" << config.name << "':\n" << format_graph_check_table(report);
     if (!options.runs) return report.all_passed() ? 0 : 1;
   }
+  if (options.properties) {
+    if (options.cases < 1)
+      throw std::invalid_argument("--cases must be at least 1 (got " + std::to_string(options.cases) + ")");
+    MissionPropertyOptions p;
+    p.config = load_mission_config(options.scenario_path, ScenarioOverrides{});
+    if (!options.output_directory.empty()) {
+      prepare_output_directory(options.output_directory);
+      p.failure_file = fs::path(options.output_directory) / "stateful_failure.yaml";
+    }
+    // RapidCheck reads its configuration once, from RC_PARAMS; a value in the environment wins.
+    const std::string params = "max_success=" + std::to_string(options.cases) +
+                               " max_size=30 seed=" + std::to_string(options.seed) + " verbose_progress=0";
+    ::setenv("RC_PARAMS", params.c_str(), /*overwrite=*/0);
+    out << "stateful property of mission '" << p.config.name << "' (" << options.cases << " cases, seed "
+        << options.seed << "; RapidCheck reports on stderr)\n";
+    const bool passed =
+        rc::check("mission invariants under random commands", [p] { mission_property_case(make_mission, p); });
+    out << (passed ? "passed" : "FAILED — shrunk sequence written to " + p.failure_file.string()) << '\n';
+    if (!passed || !options.runs) return passed ? 0 : 1;
+  }
   if (options.runs) return run_campaign_mode(options, out, err);
   throw std::invalid_argument(
-      "verify needs a mode: --graph for the graph checks, --runs N for a Monte Carlo campaign of N missions (see trady "
+      "verify needs a mode: --graph for the graph checks, --properties for the stateful property, --runs N for a "
+      "Monte Carlo campaign of N missions (see trady "
       "verify --help)");
 }
 

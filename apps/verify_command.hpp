@@ -1,6 +1,7 @@
 #pragma once
 // `trady verify`: verification of the TRADY mission. The option that names a mode selects it:
-//   --graph    the graph checks of the mission automaton, as a table
+//   --graph       the graph checks of the mission automaton, as a table
+//   --properties  the stateful property of the mission on random command sequences (RapidCheck)
 //   --runs N   a Monte Carlo campaign of N missions around a scenario (success rates with
 //              confidence intervals, consistency with the paper, an SPRT, docking times, failures)
 // Without a mode the command fails with a usage error (exit 2).
@@ -19,6 +20,10 @@ struct VerifyCommandOptions {
   /// Mode: the graph checks of the scenario's automaton (reachability, deadlocks, cycles with a
   /// timeout exit, Abort reachable), printed as a table; exit 1 when a check fails.
   bool graph = false;
+  /// Mode: the stateful property of the mission (RapidCheck, shrinking) on `cases` random command
+  /// sequences; exit 1 when it fails (the shrunk sequence is written as a scenario).
+  bool properties = false;
+  long cases = 100;
   // Mode: Monte Carlo campaign.
   std::optional<long> runs;          ///< --runs N selects the campaign
   std::uint64_t seed = 1;            ///< campaign seed: every run's draw and mission seed derive from it

@@ -11,7 +11,8 @@ trady_add_library(verification
     src/mission_harness.cpp
     src/falsification.cpp
     src/run_record_codec.cpp
+    src/mission_properties.cpp
   PUBLIC_DEPS trady::robot
   # Boost.Math (header-only: the inverse incomplete beta and the normal quantile) comes with the
   # Boost headers already required for Boost.Graph; Threads for the campaign's worker threads.
-  PRIVATE_DEPS trady::scenarios nlohmann_json::nlohmann_json Boost::headers Threads::Threads NLopt::nlopt)
+  PRIVATE_DEPS trady::scenarios nlohmann_json::nlohmann_json Boost::headers Threads::Threads NLopt::nlopt rapidcheck)
