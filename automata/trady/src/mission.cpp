@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "trady/automata/builder.hpp"
@@ -767,17 +768,20 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
 
   // Hazards and timeouts → abort (separate layout) or abort_docked (docked layout).
   const SafetyConfig& s = c.safety;
-  // From docking (magnet switching on, pegs moving, not yet captured) an abort releases the
-  // mechanism so that the male can back off; once captured the pair stays locked (abort_docked).
-  auto hazard = [&](const char* from, const std::string& label, Predicate guard) {
+  // An edge to abort (abort_docked from the docked layout): restarts the clock and clears the input
+  // latch it consumes, if any; out of docking (before capture) it also releases the mechanism so
+  // that the male can back off.
+  auto hazard = [&](const char* from, const std::string& label, Predicate guard,
+                    std::optional<MissionInput> consumed = std::nullopt) {
     const bool docked = is_docked_location(from);
     const bool release = std::string(from) == loc::kDocking;
     EdgeBuilder edge = b.edge(from, docked ? loc::kAbortDocked : loc::kAbort);
     edge.on(label)
         .when(std::move(guard))
-        .reset([docked, release](double, ConstStateRef x, StateRef d) {
+        .reset([docked, release, consumed](double, ConstStateRef x, StateRef d) {
           StateVector y = x;
           y[clock_index(docked)] = 0.0;
+          if (consumed) y[input_index(docked, *consumed)] = 0.0;
           if (release) {
             d[L::kMagnet] = 0.0;
             d[L::kPegs] = 0.0;
@@ -786,6 +790,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         })
         .priority(kHazardPriority);
     if (release) edge.action("magnet_off").action("pegs_out");
+    return edge;
   };
   const double cos_tilt = std::cos(s.max_tilt_rad);
   for (const char* from : {loc::kSeparated, loc::kStandby, loc::kApproach, loc::kDocking, loc::kSeparation}) {
@@ -859,21 +864,9 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // The operator's abort, from every location that is not an end.
   for (const char* from : {loc::kSeparated, loc::kStandby, loc::kApproach, loc::kDocking, loc::kSeparation,
                            loc::kToAssembled, loc::kAssembled, loc::kToUnit, loc::kUndocking}) {
-    const bool docked = is_docked_location(from);
-    const bool release = std::string(from) == loc::kDocking;
-    EdgeBuilder edge = b.edge(from, docked ? loc::kAbortDocked : loc::kAbort);
-    edge.on("operator_abort")
-        .when(input_set(docked, MissionInput::kAbort, "operator abort"))
-        .reset([release, clear = consume(docked, MissionInput::kAbort)](double t, ConstStateRef x, StateRef d) {
-          if (release) {
-            d[L::kMagnet] = 0.0;
-            d[L::kPegs] = 0.0;
-          }
-          return clear(t, x, d);
-        })
-        .urgent()
-        .priority(kHazardPriority);
-    if (release) edge.action("magnet_off").action("pegs_out");
+    hazard(from, "operator_abort", input_set(is_docked_location(from), MissionInput::kAbort, "operator abort"),
+           MissionInput::kAbort)
+        .urgent();
   }
   for (const char* from : {loc::kStandby, loc::kApproach, loc::kDocking}) {
     hazard(from, "assembly_timeout", assembly_clock_at_least(false, s.assembly_timeout_s, "assembly timeout"));
