@@ -10,6 +10,7 @@ add_executable(trady
   rotors_command.cpp
   scenario_command.cpp
   simulate_command.cpp
+  run_warnings.cpp
   text_table.cpp
   verify_command.cpp
   campaign_plots.cpp

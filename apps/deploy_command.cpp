@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_outputs.hpp"
+#include "run_warnings.hpp"
 #include "text_table.hpp"
+#include "trady/automata/trace_io.hpp"
 #include "trady/hal/clocks.hpp"
 #include "trady/hal/deploy_config.hpp"
 #include "trady/hal/emulated_world.hpp"
@@ -87,7 +89,7 @@ void print_report(std::ostream& out, const ExecutorReport& r, const DeployConfig
   TextTable table({"time [s]", "from", "to", "label", "actions"},
                   {TextTable::Align::kRight, TextTable::Align::kLeft, TextTable::Align::kLeft, TextTable::Align::kLeft,
                    TextTable::Align::kLeft});
-  for (const FiredEdge& e : r.events) {
+  for (const EventRecord& e : r.events) {
     std::string actions;
     for (const std::string& a : e.actions) actions += (actions.empty() ? "" : " ") + a;
     table.add_row({format_fixed(e.time_s, 3), r.location_names[e.from], r.location_names[e.to], e.label, actions});
@@ -105,7 +107,7 @@ void print_report(std::ostream& out, const ExecutorReport& r, const DeployConfig
 
 nlohmann::json report_json(const ExecutorReport& r, const DeployConfig& deploy) {
   nlohmann::json events = nlohmann::json::array();
-  for (const FiredEdge& e : r.events) {
+  for (const EventRecord& e : r.events) {
     events.push_back({{"time_s", e.time_s},
                       {"from", r.location_names[e.from]},
                       {"to", r.location_names[e.to]},
@@ -121,6 +123,7 @@ nlohmann::json report_json(const ExecutorReport& r, const DeployConfig& deploy) 
           {"disarmed", r.disarmed},
           {"end_time_s", r.end_time_s},
           {"events", events},
+          {"warnings", nlohmann::json::parse(warnings_to_json(r.warnings))},
           {"cycles",
            {{"count", s.cycles},
             {"median_work_s", s.median_cycle_s},
@@ -261,6 +264,7 @@ int run_deploy_command(const DeployCommandOptions& options, std::ostream& out, s
   }
   log.close();
   print_report(out, report, deploy);
+  print_warnings(err, report.warnings);
   if (!options.output_directory.empty()) {
     write_file_atomically(options.output_directory + "/report.json", report_json(report, deploy).dump(2) + "\n");
     out << "wrote " << options.output_directory << "/{events.csv, cycles.csv, safety.log, report.json, deploy.yaml, "

@@ -4,6 +4,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "run_warnings.hpp"
 #include "text_table.hpp"
 #include "trady/automata/simulator.hpp"
 #include "trady/automata/trace_io.hpp"
@@ -114,6 +115,7 @@ int run_example_command(const ExampleCommandOptions& options, std::ostream& out,
     print_statistics(out, result.statistics);
   }
 
+  print_warnings(err, result.warnings);
   if (!options.output_directory.empty()) {
     write_result_files(options.output_directory, automaton, result);
     if (!options.json) out << "wrote trace.csv, events.csv and result.json to " << options.output_directory << '\n';

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "trady/automata/trace_io.hpp"
 #include "trady/scenarios/scenario.hpp"
 
 namespace trady::cli {
@@ -116,6 +117,7 @@ nlohmann::json mission_summary_json(const MissionRun& run, const MissionSummary&
   j["abort_cause"] = s.abort_cause.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.abort_cause);
   j["status"] = std::string(to_string(s.status));
   j["message"] = s.message;
+  j["warnings"] = nlohmann::json::parse(warnings_to_json(run.result.warnings));
 
   nlohmann::json visits = nlohmann::json::array();
   for (const LocationVisit& v : s.visits) {

@@ -10,6 +10,7 @@
 
 #include "mission_outputs.hpp"
 #include "mission_plots.hpp"
+#include "run_warnings.hpp"
 #include "text_table.hpp"
 #include "trady/scenarios/scenario.hpp"
 
@@ -230,6 +231,7 @@ int run_simulate_command(const SimulateCommandOptions& options, std::ostream& ou
   const MissionRun run = run_mission_with_progress(config, options.quiet, err);
   const MissionSummary summary = summarize(run);
   print_mission_report(out, run, summary, options.scenario_path);
+  print_warnings(err, run.result.warnings);
   if (!options.output_directory.empty()) {
     out << '\n';
     write_mission_directory(options.output_directory, run, summary, options.no_plots, out, err);

@@ -6,6 +6,7 @@ trady_add_library(automata
     src/execution_context.cpp
     src/graph_analysis.cpp
     src/cvode_integrator.cpp
+    src/discrete_semantics.cpp
     src/simulator.cpp
     src/trace.cpp
     src/trace_io.cpp

@@ -9,11 +9,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/serial_backends.cmake)
 find_package(Threads REQUIRED)
 trady_add_library(hal
   SOURCES
-    src/automaton_stepper.cpp
+    src/automaton_executor.cpp
     src/clocks.cpp
     src/deploy_config.cpp
     src/docking_interlock.cpp
     src/executor_log.cpp
+    src/flow_world.cpp
     src/mission_executor.cpp
     src/sim_devices.cpp
     src/simulated_plant.cpp

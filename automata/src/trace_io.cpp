@@ -68,7 +68,17 @@ nlohmann::json state_json(const StateVector& x) {
   return a;
 }
 
+nlohmann::json warnings_array(const std::vector<RunWarning>& warnings) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RunWarning& w : warnings) {
+    out.push_back({{"kind", w.kind}, {"time_s", w.time_s}, {"message", w.message}, {"count", w.count}});
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string warnings_to_json(const std::vector<RunWarning>& warnings) { return warnings_array(warnings).dump(); }
 
 void write_trace_csv(std::ostream& out, const HybridAutomaton& automaton, const SimulationResult& result) {
   const auto columns = state_columns(automaton);
@@ -146,6 +156,7 @@ std::string result_to_json(const HybridAutomaton& automaton, const SimulationRes
   } else {
     j["zeno"] = nullptr;
   }
+  j["warnings"] = warnings_array(result.warnings);
   if (include_trace) {
     json trace = json::array();
     for (const auto& t : result.trace) {

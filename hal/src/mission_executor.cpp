@@ -92,6 +92,12 @@ void ExecutorConfig::validate(const MissionConfig& mission) const {
 }
 
 namespace {
+SimulationOptions onboard_semantics(const MissionConfig& mission) {
+  SimulationOptions o = mission_simulation_options(mission);
+  o.guard_semantics = GuardSemantics::kSampled;  // guards are sampled on hardware
+  return o;
+}
+
 MissionConfig onboard_mission(MissionConfig mission, const ExecutorConfig& config) {
   if (!config.simulated_sensor_model) {
     // On the robot the state comes from the real sensors, with their own noise and calibration.
@@ -110,7 +116,8 @@ MissionExecutor::MissionExecutor(const MissionConfig& mission, ExecutorConfig co
       config_(config),
       models_(MissionModels::from(mission_)),
       automaton_(std::make_shared<const HybridAutomaton>(make_mission(mission_))),
-      stepper_(*automaton_),
+      semantics_(onboard_semantics(mission_)),
+      stepper_(*automaton_, semantics_, record_, /*record_jump_samples=*/false),
       onboard_(ExecutionContext::initial(*automaton_, mission_.seed)),
       escs_(std::move(escs)),
       servos_(std::move(servos)),
@@ -301,8 +308,9 @@ void MissionExecutor::update_servo_latch() {
   servo_fault_reported_ = busy;
 }
 
-void MissionExecutor::handle_fired(std::vector<FiredEdge>& fired, ExecutorReport& report) {
-  for (FiredEdge& e : fired) {
+void MissionExecutor::handle_fired(ExecutorReport& report) {
+  for (; handled_events_ < record_.events.size(); ++handled_events_) {
+    const EventRecord& e = record_.events[handled_events_];
     std::string actions;
     for (const std::string& a : e.actions) actions += (actions.empty() ? "" : " ") + a;
     if (log_) {
@@ -314,9 +322,14 @@ void MissionExecutor::handle_fired(std::vector<FiredEdge>& fired, ExecutorReport
       if (a == "magnet_off") command_servo(DockingServo::kMagnet, false, e.label, report);
       if (a == "pegs_out") command_servo(DockingServo::kPegs, false, e.label, report);
     }
-    report.events.push_back(std::move(e));
   }
-  fired.clear();
+}
+
+void MissionExecutor::advance_unmeasured(double dt) {
+  const Location& loc = automaton_->location(onboard_.location);
+  StateVector xdot(onboard_.state.size());
+  loc.flow(onboard_.time_s, onboard_.state, onboard_.discrete, xdot);
+  onboard_.state += dt * xdot;
 }
 
 bool MissionExecutor::write_thrusts(const std::array<double, L::kRotors>& thrust, ExecutorReport& report) {
@@ -402,6 +415,8 @@ void MissionExecutor::shutdown(ExecutorReport& report) noexcept {
   report.disarmed = true;
   report.refused_releases = interlock_.refused();
   try {
+    report.events = record_.events;
+    report.warnings = record_.warnings;
     report.final_location = location_name();
     report.statistics.cycles = static_cast<long>(cycle_times_.size());
     report.statistics.median_cycle_s = quantile(cycle_times_, 0.5);
@@ -432,19 +447,20 @@ ExecutorReport MissionExecutor::run() noexcept {
     phase_.store(FlightPhase::kFlight);
     last_esc_ok_s_ = clock_.now_s();
     const double dt = mission_.controllers.control_period_s;
-    const long ratio = std::max(1L, std::lround(mission_.controllers.position_period_s / dt));
+    // The instants of the core's tick grid: guard samples and the control tick (the plant's own
+    // time events run in the simulated world, not here).
+    TickGrid grid(*automaton_, semantics_, 0.0, {kMissionControlEvent});
     const double t0 = clock_.now_s();
     cycle_times_.reserve(static_cast<std::size_t>(mission_.end_time_s / dt) + 16);
     jitters_.reserve(cycle_times_.capacity());
-    std::vector<FiredEdge> fired;
-    fired.reserve(16);
     long terminal_cycles = -1;
     bool descend_after = false;
     long k = 0;
     for (;; ++k) {
-      const double scheduled = t0 + static_cast<double>(k) * dt;
+      const DueAtInstant due = grid.take();
+      now_mission_s_ = due.time_s;
+      const double scheduled = t0 + now_mission_s_;
       const double wake = clock_.now_s();
-      now_mission_s_ = static_cast<double>(k) * dt;
       if (stop_.load()) {
         report.outcome = ExecutorOutcome::kStopped;
         report.message = "stop requested in " + location_name() + ": motors to idle, disarming";
@@ -487,37 +503,19 @@ ExecutorReport MissionExecutor::run() noexcept {
         command_servo(DockingServo::kMagnet, false, "operator", report);
         command_servo(DockingServo::kPegs, false, "operator", report);
       }
-      // Guards at the guard rate; the edge's actions become servo commands. Where a guard sample and
-      // a control tick coincide, they come in the simulator's order: it counts samples (j·T_guard)
-      // and ticks (k·T_control) apart, and where j·T_guard rounds above k·T_control the tick runs
-      // first. Taking the same order keeps software-in-the-loop runs identical to `trady simulate`.
-      StepStatus step = k == 0 ? stepper_.settle(onboard_, fired) : StepStatus::kOk;
-      const bool sample_due = k % ratio == 0;
-      const bool sample_after_tick =
-          sample_due && static_cast<double>(k / ratio) * mission_.controllers.position_period_s > now_mission_s_;
-      auto guard_sample = [&] {
+      // The instant, as the core defines it: the first one settles, then the guard sample (its
+      // edge's actions become servo commands), then the control tick and the urgent edges it enabled.
+      StepOutcome step = k == 0 ? stepper_.begin(onboard_) : StepOutcome{};
+      if (step.ok() && due.sample) {
         poll_servos(report);
-        step = stepper_.sample(onboard_, fired);
-        handle_fired(fired, report);
-      };
-      if (step == StepStatus::kOk && sample_due && !sample_after_tick) guard_sample();
-      handle_fired(fired, report);
-      // The control tick, then urgent edges it enabled.
-      std::string error;
-      if (step == StepStatus::kOk &&
-          !stepper_.run_time_event(onboard_, kMissionControlEvent, sensor_random_ ? *sensor_random_ : onboard_.random,
-                                   error)) {
-        report.outcome = ExecutorOutcome::kAutomatonError;
-        report.message = error;
-        safety(now_mission_s_, error);
-        break;
+        step = stepper_.sample(onboard_);
       }
-      if (step == StepStatus::kOk) step = stepper_.settle(onboard_, fired);
-      handle_fired(fired, report);
-      if (step == StepStatus::kOk && sample_after_tick) guard_sample();
-      if (step != StepStatus::kOk) {
+      handle_fired(report);
+      if (step.ok()) step = stepper_.time_events(onboard_, due, sensor_random_);
+      handle_fired(report);
+      if (!step.ok()) {
         report.outcome = ExecutorOutcome::kAutomatonError;
-        report.message = stepper_.last_error();
+        report.message = step.stop->message;
         safety(now_mission_s_, report.message);
         break;
       }
@@ -546,18 +544,17 @@ ExecutorReport MissionExecutor::run() noexcept {
       if (wake + work > scheduled + dt) ++report.statistics.deadline_misses;
       log_cycle(now_mission_s_, age, work, wake - scheduled, last_thrust_);
       ++cycle_index_;
-      // The simulated world moves on under these commands, to the next tick exactly (k·dt, as the
-      // simulator counts its ticks; a sum of periods would drift off the tick grid).
-      if (world_ && !world_->advance_to(static_cast<double>(k + 1) * dt, error)) {
+      // The simulated world moves on under these commands, to the next instant of the grid (counted,
+      // never summed, so it stays on the simulator's tick grid).
+      const double next = grid.next();
+      std::string error;
+      if (world_ && !world_->advance_to(next, error)) {
         report.outcome = ExecutorOutcome::kDeviceFailure;
         report.message = "simulated world: " + error;
         safety(now_mission_s_, report.message);
         break;
       }
-      // The clocks of the automaton's state flow with time (ẋ = 1).
-      const bool docked = docked_location();
-      onboard_.state[docked ? L::kDockedClock : L::kSeparateClock] += dt;
-      onboard_.state[docked ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock] += dt;
+      advance_unmeasured(next - now_mission_s_);
       // The end: a terminal location held for the dwell, or the end time; then land.
       if (automaton_->location(onboard_.location).terminal && terminal_cycles < 0) {
         terminal_cycles = std::lround(mission_.terminal_dwell_s / dt);
@@ -569,17 +566,17 @@ ExecutorReport MissionExecutor::run() noexcept {
         descend_after = true;
         break;
       }
-      if (now_mission_s_ + dt >= mission_.end_time_s - 1e-9) {
+      if (next >= mission_.end_time_s - 1e-9) {
         report.outcome = ExecutorOutcome::kEndTime;
         report.message = "end time " + format_s(mission_.end_time_s) + " s reached in " + location_name();
-        safety(now_mission_s_ + dt, report.message + ": controlled descent");
+        safety(next, report.message + ": controlled descent");
         descend_after = true;
         break;
       }
-      clock_.sleep_until(t0 + static_cast<double>(k + 1) * dt);
+      clock_.sleep_until(t0 + next);
     }
     if (descend_after) {
-      ++k;
+      k = std::lround(grid.next() / dt);  // the descent's cycles go on from the next instant
       descend(report, last_thrust_, t0, k);
     }
   } catch (const std::exception& e) {

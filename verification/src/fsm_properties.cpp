@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "trady/automata/discrete_semantics.hpp"
 #include "trady/dynamics/constants.hpp"
 #include "trady/dynamics/newton_euler.hpp"
 
@@ -47,28 +48,6 @@ std::pair<StateVector, StateVector> outcome(const HybridAutomaton& automaton, Ed
 bool same(const StateVector& a, const StateVector& b) { return a.size() == b.size() && (a.array() == b.array()).all(); }
 
 }  // namespace
-
-std::vector<EdgeId> highest_priority_enabled_edges(const HybridAutomaton& automaton, LocationId location, double t,
-                                                   ConstStateRef x) {
-  if (location >= automaton.location_count()) {
-    throw std::out_of_range("highest_priority_enabled_edges: no location with id " + std::to_string(location) +
-                            " (the automaton has " + std::to_string(automaton.location_count()) + ")");
-  }
-  const Location& loc = automaton.location(location);
-  if (x.size() != loc.dimension) {
-    throw std::invalid_argument("highest_priority_enabled_edges: location '" + loc.name + "' has dimension " +
-                                std::to_string(loc.dimension) + " but the state has " + std::to_string(x.size()) +
-                                " components");
-  }
-  // out_edges() is sorted by priority, highest first: the first enabled edge fixes the priority.
-  std::vector<EdgeId> enabled;
-  for (EdgeId e : automaton.out_edges(location)) {
-    const Edge& edge = automaton.edge(e);
-    if (!enabled.empty() && edge.priority < automaton.edge(enabled.front()).priority) break;
-    if (edge.guard.holds(t, x, 0.0)) enabled.push_back(e);
-  }
-  return enabled;
-}
 
 std::optional<std::string> highest_priority_conflict(const HybridAutomaton& automaton, LocationId location, double t,
                                                      ConstStateRef x, DeterminismRule rule) {

@@ -75,6 +75,18 @@ struct ZenoReport {
   std::vector<std::string> guards_involved;  ///< the guards of those edges
 };
 
+/// Something a user should see although the run went on (merged by kind and subject, counted).
+struct RunWarning {
+  /// `guard_holds_on_entry`: a non-urgent edge's guard already held when its location was entered
+  /// (continuous semantics: it waits for a crossing that may never come); `nondeterministic_choice`:
+  /// several highest-priority edges were enabled and declaration order chose; `rounding_tie`: two
+  /// guards crossed within 1e-12 s of each other in different solver returns, so rounding ordered them.
+  std::string kind;
+  double time_s = 0.0;  ///< the first occurrence
+  std::string message;  ///< of the first occurrence
+  long count = 1;       ///< occurrences in the run
+};
+
 struct SimulationResult {
   RunStatus status = RunStatus::kCompleted;
   std::string message;  ///< empty when completed; otherwise what happened, where, when
@@ -86,6 +98,7 @@ struct SimulationResult {
   std::vector<EventRecord> events;
   SolverStatistics statistics;
   std::optional<ZenoReport> zeno;
+  std::vector<RunWarning> warnings;
 
   [[nodiscard]] bool ok() const { return status == RunStatus::kCompleted; }
 };

@@ -16,6 +16,10 @@ void write_events_csv(std::ostream& out, const HybridAutomaton& automaton, const
 /// Status, message, events, statistics, Zeno report and (optionally) the trace as one JSON object.
 std::string result_to_json(const HybridAutomaton& automaton, const SimulationResult& result, bool include_trace);
 
+/// The run's warnings as a JSON array of {kind, time_s, message, count} (the `warnings` key of
+/// result.json; other reports embed the same array).
+std::string warnings_to_json(const std::vector<RunWarning>& warnings);
+
 /// Writes trace.csv, events.csv and result.json into `directory` (created if missing).
 /// @throws std::runtime_error naming the file that could not be written.
 void write_result_files(const std::string& directory, const HybridAutomaton& automaton, const SimulationResult& result);

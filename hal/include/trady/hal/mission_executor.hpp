@@ -2,12 +2,15 @@
 // The real-time executor: runs the TRADY mission automaton on HAL devices with `sampled` guard
 // semantics, the same automaton that `trady simulate` integrates and `trady verify` checks.
 //
-// Each control cycle (the mission's control period, 200 Hz by default):
-//   read state → [every guard period, 40 Hz by default: evaluate guards → fire the edge → its
-//   actions become servo commands] → the automaton's control tick (controllers, thrust transition,
-//   allocation, saturation) → urgent edges → write the ESCs → (simulated world: advance the plant).
-// The order is the simulator's at a sample instant, so a software-in-the-loop run takes the jumps
-// of `trady simulate --semantics sampled` at the same ticks.
+// The discrete semantics is the core's (trady/automata/discrete_semantics.hpp), the same rules the
+// simulator applies: the executor only drives it. Each cycle is one instant of the core's tick grid
+// (guard samples every guard period, 40 Hz by default, and the automaton's control tick, 200 Hz):
+//   read state → [guard sample: the fired edge's actions become servo commands] → the control tick
+//   (controllers, thrust transition, allocation, saturation) → urgent edges → write the ESCs →
+//   (simulated world: advance the plant) → the state components no sensor measures (clocks,
+//   latches) follow the location's flow to the next instant.
+// A software-in-the-loop run therefore takes the jumps of `trady simulate --semantics sampled` at
+// the same instants.
 //
 // Safety around it: arming (refused without a fresh state estimate or a configured ESC range),
 // idle spin before flight, a watchdog on the state's age and the link (controlled descent by
@@ -22,9 +25,9 @@
 #include <string>
 #include <vector>
 
+#include "trady/automata/discrete_semantics.hpp"
 #include "trady/automata/execution_context.hpp"
 #include "trady/automata/hybrid_automaton.hpp"
-#include "trady/hal/automaton_stepper.hpp"
 #include "trady/hal/clock.hpp"
 #include "trady/hal/device_handle.hpp"
 #include "trady/hal/docking_interlock.hpp"
@@ -86,7 +89,8 @@ struct CycleStatistics {
 struct ExecutorReport {
   ExecutorOutcome outcome = ExecutorOutcome::kDeviceFailure;
   std::string message;
-  std::vector<FiredEdge> events;  ///< times are mission times
+  std::vector<EventRecord> events;   ///< the jumps, as the simulator records them; times are mission times
+  std::vector<RunWarning> warnings;  ///< what the discrete semantics warned of
   std::vector<std::string> location_names;
   std::string final_location;
   CycleStatistics statistics;
@@ -143,7 +147,11 @@ class MissionExecutor {
   bool start_devices(ExecutorReport& report);
   bool arm(ExecutorReport& report);
   bool fill_state(const StateSample& sample);
-  void handle_fired(std::vector<FiredEdge>& fired, ExecutorReport& report);
+  /// The jumps recorded since the last call: logged, their actions sent to the servos.
+  void handle_fired(ExecutorReport& report);
+  /// Advances what no sensor measures by the location's flow over dt (explicit Euler: exact for
+  /// the clocks ẋ = 1 and the zero-flow latches; measured components are overwritten next cycle).
+  void advance_unmeasured(double dt);
   void command_servo(DockingServo servo, bool lock, const std::string& requested_by, ExecutorReport& report);
   void poll_servos(ExecutorReport& report);
   void update_servo_latch();
@@ -160,7 +168,10 @@ class MissionExecutor {
   ExecutorConfig config_;
   MissionModels models_;
   std::shared_ptr<const HybridAutomaton> automaton_;
-  AutomatonStepper stepper_;
+  SimulationOptions semantics_;  ///< sampled guard semantics at the guard period
+  SimulationResult record_;      ///< events, warnings, counters, written by stepper_
+  DiscreteStepper stepper_;
+  std::size_t handled_events_ = 0;
   ExecutionContext onboard_;
   DeviceHandle<EscBank> escs_;
   DeviceHandle<DockingServos> servos_;

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for properties of the mission FSM: which edges of a location are enabled at a state and
-// whether the highest-priority choice among them is deterministic, and builders of mission states
+// Helpers for properties of the mission FSM: whether the highest-priority choice among the edges a
+// state enables (the core's highest_priority_enabled_edges) is deterministic, and builders of mission states
 // from the quantities the guards read (a relative pose, clocks), so that a property test can
 // generate the pose and check the guards on a real state of the automaton.
 //
@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include "trady/automata/discrete_semantics.hpp"
 #include "trady/automata/hybrid_automaton.hpp"
 #include "trady/guards/relative_pose.hpp"
 #include "trady/robot/mission.hpp"
@@ -31,18 +32,12 @@ enum class DeterminismRule {
   kSameOutcome,  ///< only edges with different targets, or resets that disagree at (t, x), conflict
 };
 
-/// The edges out of `location` whose guard holds at (t, x) (Predicate::holds, tolerance 0) and whose
-/// priority is the highest among those enabled, in out_edges() order; empty when none is enabled.
-/// @throws std::invalid_argument when x does not have the location's dimension.
-/// @throws std::out_of_range for an unknown location.
-[[nodiscard]] std::vector<EdgeId> highest_priority_enabled_edges(const HybridAutomaton& automaton, LocationId location,
-                                                                 double t, ConstStateRef x);
-
 /// A description of the conflict among the highest-priority enabled edges at (t, x) (their labels,
 /// targets and priority, and for kSameOutcome what differs), or nothing when the choice is
 /// deterministic under `rule`. kSameOutcome applies each reset to (t, x) with the automaton's
 /// initial discrete variables and compares the results exactly.
-/// @throws as highest_priority_enabled_edges(); whatever a reset throws (kSameOutcome).
+/// @throws as highest_priority_enabled_edges() (trady/automata/discrete_semantics.hpp); whatever a
+/// reset throws (kSameOutcome).
 [[nodiscard]] std::optional<std::string> highest_priority_conflict(const HybridAutomaton& automaton,
                                                                    LocationId location, double t, ConstStateRef x,
                                                                    DeterminismRule rule = DeterminismRule::kSingleEdge);
