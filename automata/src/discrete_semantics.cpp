@@ -346,12 +346,15 @@ std::optional<RunStop> DiscreteStepper::settle(ExecutionContext& context, bool e
 }
 
 void DiscreteStepper::warn_guards_holding_on_entry(const ExecutionContext& context) {
-  // Only the continuous semantics waits for a crossing; a sample fires any enabled edge.
+  // Only the continuous semantics waits for a crossing; a sample fires any enabled edge. A guard
+  // that sits on its boundary (within the root band) was just reached, e.g. the complement of the
+  // guard that led here: it is watched from there, so only a guard that holds by a margin is reported.
   if (options_.guard_semantics != GuardSemantics::kContinuous) return;
+  const double band = std::max(options_.guard_tolerance, options_.root_hysteresis);
   for (EdgeId e : automaton_.out_edges(context.location)) {
     const Edge& edge = automaton_.edge(e);
     if (edge.urgent || edge.guard.is_trivial()) continue;
-    if (!edge.guard.holds(context.time_s, context.state, options_.guard_tolerance)) continue;
+    if (!(edge.guard.robustness(context.time_s, context.state) > band)) continue;
     warn("guard_holds_on_entry", std::to_string(e), context.time_s,
          "the guard of " + automaton_.describe_edge(e) + " already held when '" +
              automaton_.location(context.location).name + "' was entered at t = " + format_time(context.time_s) +

@@ -234,11 +234,16 @@ bool MissionExecutor::fill_state(const StateSample& sample) {
   if (docked_location()) {
     x.segment<RigidBodyState::kSize>(L::kPair) =
         sample.has_pair ? sample.pair : body_state_from_part(sample.female, models_.female_in_pair);
-    for (int i = 0; i < L::kRotors; ++i) x[L::kDockedThrusts + i] = last_thrust_[static_cast<std::size_t>(i)];
   } else {
     x.segment<RigidBodyState::kSize>(L::kFemale) = sample.female;
     x.segment<RigidBodyState::kSize>(L::kMale) = sample.male;
-    for (int i = 0; i < L::kRotors; ++i) x[L::kSeparateThrusts + i] = last_thrust_[static_cast<std::size_t>(i)];
+  }
+  const auto& thrusts = sample.has_rotor_thrusts ? sample.rotor_thrust_n : last_thrust_;
+  const int first = docked_location() ? L::kDockedThrusts : L::kSeparateThrusts;
+  for (int i = 0; i < L::kRotors; ++i) x[first + i] = thrusts[static_cast<std::size_t>(i)];
+  if (sample.has_clocks && sample.has_pair == docked_location()) {
+    x[docked_location() ? L::kDockedClock : L::kSeparateClock] = sample.location_clock_s;
+    x[docked_location() ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock] = sample.assembly_clock_s;
   }
   return x.allFinite();
 }
@@ -548,6 +553,7 @@ ExecutorReport MissionExecutor::run() noexcept {
       // never summed, so it stays on the simulator's tick grid).
       const double next = grid.next();
       std::string error;
+      if (world_) world_->follow_automaton(onboard_);
       if (world_ && !world_->advance_to(next, error)) {
         report.outcome = ExecutorOutcome::kDeviceFailure;
         report.message = "simulated world: " + error;

@@ -169,6 +169,17 @@ bool SimulatedPlant::advance_to(double time_s, std::string& error) noexcept {
   }
 }
 
+void SimulatedPlant::follow_automaton(const ExecutionContext& onboard) noexcept {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  following_ = true;
+  if (onboard.state.size() != context_.state.size()) return;  // between the FSM's and the plant's capture
+  const bool docked = context_.state.size() == L::kDockedSize;
+  for (int i :
+       {docked ? L::kDockedClock : L::kSeparateClock, docked ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock}) {
+    context_.state[i] = onboard.state[i];
+  }
+}
+
 StateSample SimulatedPlant::measurement() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   StateSample sample;
@@ -181,6 +192,12 @@ StateSample SimulatedPlant::measurement() const {
     sample.has_pair = true;
     sample.pair = context_.state.segment<RigidBodyState::kSize>(L::kPair);
   }
+  sample.has_clocks = following_;
+  sample.location_clock_s = context_.state[docked ? L::kDockedClock : L::kSeparateClock];
+  sample.assembly_clock_s = context_.state[docked ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock];
+  sample.has_rotor_thrusts = true;
+  const int thrusts = docked ? L::kDockedThrusts : L::kSeparateThrusts;
+  for (int i = 0; i < L::kRotors; ++i) sample.rotor_thrust_n[static_cast<std::size_t>(i)] = context_.state[thrusts + i];
   return sample;
 }
 

@@ -66,7 +66,7 @@ ExecutorConfig quick() {
 
 TEST(MissionExecutor, SoftwareInTheLoopTakesTheSimulatorsJumps) {
   // GIVEN the default mission WHEN simulated with sampled guards and WHEN run by the executor on the
-  // simulated plant (same seed) THEN the same jumps, each within one control period.
+  // simulated plant (same seed) THEN the same jumps at exactly the same times.
   const MissionConfig config = sampled_default();
   const std::vector<Jump> expected = simulated_jumps(config);
   SilRig rig(config, quick());
@@ -77,8 +77,21 @@ TEST(MissionExecutor, SoftwareInTheLoopTakesTheSimulatorsJumps) {
     EXPECT_EQ(got[i].from, expected[i].from) << i;
     EXPECT_EQ(got[i].to, expected[i].to) << i;
     EXPECT_EQ(got[i].label, expected[i].label) << i;
-    EXPECT_LE(std::abs(got[i].time_s - expected[i].time_s), config.controllers.control_period_s + 1e-9)
-        << i << ": " << got[i].label;
+    EXPECT_EQ(got[i].time_s, expected[i].time_s) << i << ": " << got[i].label;
+  }
+  // AND the plant's state is the simulator's, bit for bit, at every jump: the onboard state at the
+  // jump (bodies, rotor thrusts and clocks measured from the plant, latches onboard) equals the
+  // simulator's pre- and post-jump states.
+  const MissionRun run = run_mission(config);
+  ASSERT_EQ(report.events.size(), run.result.events.size());
+  for (std::size_t i = 0; i < report.events.size(); ++i) {
+    const EventRecord& a = report.events[i];
+    const EventRecord& b = run.result.events[i];
+    ASSERT_EQ(a.pre_state.size(), b.pre_state.size()) << i;
+    EXPECT_TRUE((a.pre_state.array() == b.pre_state.array()).all())
+        << i << ": max |Δ| " << (a.pre_state - b.pre_state).cwiseAbs().maxCoeff();
+    EXPECT_TRUE((a.post_state.array() == b.post_state.array()).all())
+        << i << ": max |Δ| " << (a.post_state - b.post_state).cwiseAbs().maxCoeff();
   }
   EXPECT_EQ(report.outcome, ExecutorOutcome::kComplete) << report.message;
   EXPECT_EQ(report.final_location, mission_location::kComplete);

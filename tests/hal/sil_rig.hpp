@@ -40,6 +40,8 @@ class SilRig : public SimulatedWorld {
     return plant->advance_to(time_s, error);
   }
 
+  void follow_automaton(const ExecutionContext& onboard) noexcept override { plant->follow_automaton(onboard); }
+
   /// Runs `action` once, when the world first advances past mission time `at`.
   void at(double at_s, std::function<void()> action) { hooks.push_back({at_s, std::move(action), false}); }
 

@@ -77,7 +77,8 @@ struct ZenoReport {
 
 /// Something a user should see although the run went on (merged by kind and subject, counted).
 struct RunWarning {
-  /// `guard_holds_on_entry`: a non-urgent edge's guard already held when its location was entered
+  /// `guard_holds_on_entry`: a non-urgent edge's guard already held (by more than the root band,
+  /// max(guard_tolerance, root_hysteresis)) when its location was entered
   /// (continuous semantics: it waits for a crossing that may never come); `nondeterministic_choice`:
   /// several highest-priority edges were enabled and declaration order chose; `rounding_tie`: two
   /// guards crossed within 1e-12 s of each other in different solver returns, so rounding ordered them.

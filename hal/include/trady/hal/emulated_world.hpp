@@ -32,6 +32,8 @@ class EmulatedWorld final : public SimulatedWorld {
   std::unique_ptr<DockingServos> make_servos() const;
   std::unique_ptr<StateSource> make_state_source(const Clock& clock) const;
 
+  /// Does not follow the automaton (SimulatedWorld::follow_automaton): the emulated servos answer
+  /// with their own latency, so the plant's mechanism clock runs apart from the FSM's.
   bool advance_to(double time_s, std::string& error) noexcept override;
 
   [[nodiscard]] SimulatedPlant& plant() noexcept { return *plant_; }

@@ -7,8 +7,11 @@
 // (guard samples every guard period, 40 Hz by default, and the automaton's control tick, 200 Hz):
 //   read state → [guard sample: the fired edge's actions become servo commands] → the control tick
 //   (controllers, thrust transition, allocation, saturation) → urgent edges → write the ESCs →
-//   (simulated world: advance the plant) → the state components no sensor measures (clocks,
-//   latches) follow the location's flow to the next instant.
+//   (simulated world: advance the plant) → what no sensor measures (clocks, latches) follows the
+//   location's flow to the next instant.
+// Software in the loop, the simulated plant carries the FSM's clocks (SimulatedWorld::
+// follow_automaton) and reports them with the bodies and rotor thrusts, so that its solver takes
+// the simulator's steps: the run is then `trady simulate --semantics sampled` bit for bit.
 // A software-in-the-loop run therefore takes the jumps of `trady simulate --semantics sampled` at
 // the same instants.
 //
@@ -149,8 +152,9 @@ class MissionExecutor {
   bool fill_state(const StateSample& sample);
   /// The jumps recorded since the last call: logged, their actions sent to the servos.
   void handle_fired(ExecutorReport& report);
-  /// Advances what no sensor measures by the location's flow over dt (explicit Euler: exact for
-  /// the clocks ẋ = 1 and the zero-flow latches; measured components are overwritten next cycle).
+  /// Advances the onboard state by the location's flow over dt (one explicit Euler step: exact for
+  /// what no sensor measures — the clocks ẋ = 1 and the zero-flow latches; the measured components
+  /// are overwritten at the next cycle, and a simulated world reports its clocks too).
   void advance_unmeasured(double dt);
   void command_servo(DockingServo servo, bool lock, const std::string& requested_by, ExecutorReport& report);
   void poll_servos(ExecutorReport& report);

@@ -46,8 +46,13 @@ class SimulatedPlant final : public SimulatedWorld {
   /// Advances the plant to `time_s` under the commands in effect (one call per control period).
   /// @return false, with `error` set, when the simulation failed (the plant then stays put).
   bool advance_to(double time_s, std::string& error) noexcept override;
+  /// Takes the FSM's location and assembly clocks into the plant's state (same layout), so that the
+  /// plant's solver sees the state the simulator's does and takes the same steps. Right only where
+  /// the FSM's clock resets and the mechanism's coincide (the sim backend's servos act at once).
+  void follow_automaton(const ExecutionContext& onboard) noexcept override;
 
-  /// Both units' true 13-states at the plant's time (stamped with it).
+  /// Both units' true 13-states and rotor thrusts at the plant's time (stamped with it), and the
+  /// FSM's clocks once the plant follows the automaton (follow_automaton()).
   [[nodiscard]] StateSample measurement() const;
   [[nodiscard]] double time_s() const;
   [[nodiscard]] std::string mode() const;
@@ -71,6 +76,7 @@ class SimulatedPlant final : public SimulatedWorld {
   std::shared_ptr<const HybridAutomaton> automaton_;
   SimulationOptions options_;
   ExecutionContext context_;
+  bool following_ = false;  ///< follow_automaton() was called: the plant's clocks are the FSM's
   mutable std::mutex mutex_;
 };
 
