@@ -6,7 +6,9 @@ trady_add_library(automata
     src/execution_context.cpp
     src/graph_analysis.cpp
     src/cvode_integrator.cpp
+    src/declarations.cpp
     src/discrete_semantics.cpp
+    src/names.cpp
     src/simulator.cpp
     src/trace.cpp
     src/trace_io.cpp

@@ -118,25 +118,13 @@ void compare_with_closed_form(const std::vector<double>& simulated, const std::v
 // A copy of `automaton` whose flows count their calls in *counter (CVODE's own nfe leaves out the
 // calls made for the difference-quotient Jacobian; this counts every call).
 HybridAutomaton with_counted_flows(const HybridAutomaton& automaton, std::shared_ptr<long> counter) {
-  AutomatonSpec spec;
-  spec.name = automaton.name();
-  for (LocationId v = 0; v < automaton.location_count(); ++v) {
-    Location location = automaton.location(v);
+  AutomatonSpec spec = automaton.to_spec();
+  for (Location& location : spec.locations) {
     location.flow = [flow = location.flow, counter](double t, ConstStateRef x, ConstStateRef d, StateRef xdot) {
       ++*counter;
       flow(t, x, d, xdot);
     };
-    spec.locations.push_back(std::move(location));
   }
-  for (EdgeId e = 0; e < automaton.edge_count(); ++e) {
-    spec.edges.push_back(EdgeSpec{automaton.location(automaton.source(e)).name,
-                                  automaton.location(automaton.target(e)).name, automaton.edge(e)});
-  }
-  spec.initial_location = automaton.location(automaton.initial_location()).name;
-  spec.initial_state = automaton.initial_state();
-  spec.discrete_names = automaton.discrete_names();
-  spec.initial_discrete = automaton.initial_discrete();
-  spec.time_events = automaton.time_events();
   return HybridAutomaton::from_spec(std::move(spec));
 }
 

@@ -77,6 +77,10 @@ trady::HybridAutomaton make_tank(const TankParameters& p) {
       .priority(1)
       .action("alarm");
 
+  // The actions the automaton may emit (a deployment binds each to a device command).
+  b.action("valve_open", "open the inlet valve").action("valve_closed", "close the inlet valve");
+  b.action("alarm", "raise the overflow alarm");
+
   // Discrete variables: the valve-cycle counter and the last level the sensor sampled.
   b.discrete({"valve_cycles", "sampled_level_m"}, StateVector::Zero(2));
   // A time event: the level sensor is read every 30 s (hit exactly with CVODE's stop time).

@@ -126,6 +126,41 @@ AutomatonBuilder& AutomatonBuilder::every(std::string name, double period_s, Sim
   return every(std::move(name), period_s, std::move(wrapped), phase_s);
 }
 
+InputBuilder& InputBuilder::parameter(std::string name, std::string unit, double default_value, double min, double max,
+                                      std::string description) {
+  spec_->parameters.push_back(
+      ParameterSpec{std::move(name), std::move(unit), default_value, min, max, std::move(description)});
+  return *this;
+}
+
+InputBuilder& InputBuilder::apply(InputAction action) {
+  spec_->apply = std::move(action);
+  return *this;
+}
+
+InputBuilder& InputBuilder::describe(std::string description) {
+  spec_->description = std::move(description);
+  return *this;
+}
+
+InputBuilder AutomatonBuilder::input(std::string name) {
+  InputSpec& spec = inputs_.emplace_back();
+  spec.name = std::move(name);
+  return InputBuilder(&spec);
+}
+
+AutomatonBuilder& AutomatonBuilder::action(std::string name, std::string description) {
+  declarations_.actions.push_back(ActionSpec{std::move(name), std::move(description)});
+  return *this;
+}
+
+AutomatonBuilder& AutomatonBuilder::parameter(std::string name, std::string unit, double default_value, double min,
+                                              double max, std::string description) {
+  declarations_.parameters.push_back(
+      ParameterSpec{std::move(name), std::move(unit), default_value, min, max, std::move(description)});
+  return *this;
+}
+
 AutomatonBuilder& AutomatonBuilder::abstract_state(std::function<std::any()> factory) {
   abstract_state_factory_ = std::move(factory);
   return *this;
@@ -141,6 +176,8 @@ AutomatonSpec AutomatonBuilder::spec() const {
   s.discrete_names = discrete_names_;
   s.initial_discrete = initial_discrete_;
   s.time_events = time_events_;
+  s.declarations = declarations_;
+  s.declarations.inputs.assign(inputs_.begin(), inputs_.end());
   s.abstract_state_factory = abstract_state_factory_;
   return s;
 }

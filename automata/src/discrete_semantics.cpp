@@ -31,7 +31,8 @@ std::pair<long, double> first_tick_at_or_after(double t, double phase, double pe
 
 }  // namespace
 
-TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s) {
+TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s)
+    : start_s_(start_time_s) {
   if (options.guard_semantics == GuardSemantics::kSampled) {
     add(Clock{0, true, start_time_s, options.sample_period_s, 0, 0.0}, start_time_s);
   }
@@ -43,7 +44,8 @@ TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& op
 }
 
 TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s,
-                   const std::vector<std::string>& events) {
+                   const std::vector<std::string>& events)
+    : start_s_(start_time_s) {
   if (options.guard_semantics == GuardSemantics::kSampled) {
     add(Clock{0, true, start_time_s, options.sample_period_s, 0, 0.0}, start_time_s);
   }
@@ -70,9 +72,17 @@ void TickGrid::add(Clock clock, double start_time_s) {
   clocks_.push_back(clock);
 }
 
+void TickGrid::add_inputs(const InputTimeline& timeline) {
+  inputs_ = &timeline;
+  next_input_ = 0;
+  while (next_input_ < timeline.size() && timeline[next_input_].time_s < start_s_) ++next_input_;
+  update_next();
+}
+
 void TickGrid::update_next() noexcept {
   next_ = std::numeric_limits<double>::infinity();
   for (const Clock& c : clocks_) next_ = std::min(next_, c.tick_s);
+  if (inputs_ && next_input_ < inputs_->size()) next_ = std::min(next_, (*inputs_)[next_input_].time_s);
 }
 
 bool TickGrid::same_instant(double a, double b) noexcept {
@@ -91,6 +101,9 @@ DueAtInstant TickGrid::take() noexcept {
       due.time_events.push_back(c.event);
     }
     c.tick_s = c.phase_s + static_cast<double>(++c.index) * c.period_s;
+  }
+  while (inputs_ && next_input_ < inputs_->size() && same_instant((*inputs_)[next_input_].time_s, next_)) {
+    due.inputs.push_back(&(*inputs_)[next_input_++]);
   }
   update_next();
   return due;
@@ -217,7 +230,32 @@ StepOutcome DiscreteStepper::sample(ExecutionContext& context) noexcept {
 
 StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtInstant& due,
                                          std::mt19937_64* random) noexcept {
-  if (due.time_events.empty()) return {};
+  if (due.inputs.empty() && due.time_events.empty()) return {};
+  const auto& declared = automaton_.declarations().inputs;
+  for (const InputEvent* input : due.inputs) {
+    const int k = automaton_.declarations().input_index(input->input);
+    if (k < 0) {
+      return StepOutcome{
+          false, RunStop{RunStatus::kModelError, "input '" + input->input + "' at t = " + format_time(context.time_s) +
+                                                     " is not declared by the automaton"}};
+    }
+    try {
+      Tick tick{
+          context.time_s,        context.location, context.state, context.discrete, random ? *random : context.random,
+          context.abstract_state};
+      declared[static_cast<std::size_t>(k)].apply(tick, input->arguments);
+    } catch (const std::exception& e) {
+      return StepOutcome{false, RunStop{RunStatus::kModelError,
+                                        "model error in location '" + automaton_.location(context.location).name +
+                                            "' at t = " + format_time(context.time_s) + ": input '" + input->input +
+                                            "' threw: " + e.what()}};
+    }
+    if (context.state.size() != automaton_.location(context.location).dimension) {
+      return StepOutcome{false,
+                         RunStop{RunStatus::kModelError, "input '" + input->input + "' changed the state dimension"}};
+    }
+    ++record_.statistics.inputs;
+  }
   const auto& events = automaton_.time_events();
   for (std::size_t i : due.time_events) {
     const TimeEvent& event = events[i];

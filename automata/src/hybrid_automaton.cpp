@@ -38,8 +38,26 @@ HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
   h.discrete_names_ = std::move(spec.discrete_names);
   h.initial_discrete_ = std::move(spec.initial_discrete);
   h.time_events_ = std::move(spec.time_events);
+  h.declarations_ = std::move(spec.declarations);
   h.abstract_state_factory_ = std::move(spec.abstract_state_factory);
   return h;
+}
+
+AutomatonSpec HybridAutomaton::to_spec() const {
+  AutomatonSpec spec;
+  spec.name = name_;
+  for (LocationId v = 0; v < location_count(); ++v) spec.locations.push_back(location(v));
+  for (EdgeId e = 0; e < edge_count(); ++e) {
+    spec.edges.push_back(EdgeSpec{location(source(e)).name, location(target(e)).name, edge(e)});
+  }
+  spec.initial_location = location(initial_location_).name;
+  spec.initial_state = initial_state_;
+  spec.discrete_names = discrete_names_;
+  spec.initial_discrete = initial_discrete_;
+  spec.time_events = time_events_;
+  spec.declarations = declarations_;
+  spec.abstract_state_factory = abstract_state_factory_;
+  return spec;
 }
 
 HybridAutomaton::HybridAutomaton(const HybridAutomaton& other)
@@ -51,6 +69,7 @@ HybridAutomaton::HybridAutomaton(const HybridAutomaton& other)
       discrete_names_(other.discrete_names_),
       initial_discrete_(other.initial_discrete_),
       time_events_(other.time_events_),
+      declarations_(other.declarations_),
       abstract_state_factory_(other.abstract_state_factory_) {
   reindex_edges();
 }
@@ -64,6 +83,7 @@ HybridAutomaton::HybridAutomaton(HybridAutomaton&& other) noexcept
       discrete_names_(std::move(other.discrete_names_)),
       initial_discrete_(std::move(other.initial_discrete_)),
       time_events_(std::move(other.time_events_)),
+      declarations_(std::move(other.declarations_)),
       abstract_state_factory_(std::move(other.abstract_state_factory_)) {
   reindex_edges();
 }
@@ -83,6 +103,7 @@ HybridAutomaton& HybridAutomaton::operator=(HybridAutomaton&& other) noexcept {
     discrete_names_ = std::move(other.discrete_names_);
     initial_discrete_ = std::move(other.initial_discrete_);
     time_events_ = std::move(other.time_events_);
+    declarations_ = std::move(other.declarations_);
     abstract_state_factory_ = std::move(other.abstract_state_factory_);
     reindex_edges();
   }

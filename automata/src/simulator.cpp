@@ -53,8 +53,9 @@ void check_options(const SimulationOptions& o) {
 
 class Run {
  public:
-  Run(const HybridAutomaton& automaton, const SimulationOptions& options, ExecutionContext& context)
-      : automaton_(automaton), options_(options), c_(context), stepper_(automaton, options, result_) {
+  Run(const HybridAutomaton& automaton, const SimulationOptions& options, ExecutionContext& context,
+      const InputTimeline& inputs)
+      : automaton_(automaton), options_(options), c_(context), inputs_(inputs), stepper_(automaton, options, result_) {
     layouts_.resize(automaton.location_count());
     if (options.guard_semantics == GuardSemantics::kContinuous) {
       for (LocationId v = 0; v < automaton.location_count(); ++v) build_layout(v);
@@ -82,6 +83,7 @@ class Run {
 
     try {
       grid_.emplace(automaton_, options_, c_.time_s);
+      grid_->add_inputs(inputs_);
       bool jumped = apply(stepper_.begin(c_));
       if (TickGrid::same_instant(grid_->next(), c_.time_s)) jumped = process_instant() || jumped;
       restart_solver(/*shift_near_zero_roots=*/jumped);
@@ -310,6 +312,7 @@ class Run {
   const HybridAutomaton& automaton_;
   const SimulationOptions& options_;
   ExecutionContext& c_;  // the run's time, location, state and discrete variables, advanced in place
+  const InputTimeline& inputs_;
   SimulationResult result_;
   DiscreteStepper stepper_;  // writes events, warnings and counters into result_
   std::vector<RootLayout> layouts_;
@@ -333,14 +336,19 @@ Simulator::Simulator(const HybridAutomaton& automaton, SimulationOptions options
   check_options(options_);
 }
 
-SimulationResult Simulator::run() const {
+SimulationResult Simulator::run() const { return run(InputTimeline{}); }
+
+SimulationResult Simulator::run(ExecutionContext& context) const { return run(context, InputTimeline{}); }
+
+SimulationResult Simulator::run(const InputTimeline& inputs) const {
   ExecutionContext context = ExecutionContext::initial(automaton_);
   context.time_s = options_.start_time_s;
-  return run(context);
+  return run(context, inputs);
 }
 
-SimulationResult Simulator::run(ExecutionContext& context) const {
-  Run run(automaton_, options_, context);
+SimulationResult Simulator::run(ExecutionContext& context, const InputTimeline& inputs) const {
+  check_timeline(automaton_.declarations(), inputs);
+  Run run(automaton_, options_, context, inputs);
   return run.execute();
 }
 

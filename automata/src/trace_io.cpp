@@ -146,6 +146,7 @@ std::string result_to_json(const HybridAutomaton& automaton, const SimulationRes
                      {"reinitializations", s.reinitializations},
                      {"solver_rebuilds", s.solver_rebuilds},
                      {"time_events", s.time_events},
+                     {"inputs", s.inputs},
                      {"jumps", s.jumps},
                      {"nondeterministic_choices", s.nondeterministic_choices}};
   if (result.zeno) {

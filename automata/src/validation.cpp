@@ -1,7 +1,11 @@
 #include "trady/automata/validation.hpp"
 
+#include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
+
+#include "trady/automata/names.hpp"
 
 namespace trady {
 namespace {
@@ -29,6 +33,61 @@ void check_predicate_arity(const Predicate& p, int dimension, const std::string&
     out.push_back({culprit, what + " '" + p.describe() + "' reads state component " +
                                 std::to_string(p.minimum_dimension() - 1) + " but the location has dimension " +
                                 std::to_string(dimension)});
+  }
+}
+
+void check_parameter(const ParameterSpec& p, const std::string& culprit, std::vector<ValidationProblem>& out) {
+  const std::string what = culprit + " parameter '" + p.name + "'";
+  if (p.name.empty()) out.push_back({culprit, "has a parameter with an empty name"});
+  if (!(std::isfinite(p.min) && std::isfinite(p.max) && p.min <= p.max)) {
+    out.push_back({what, "has the range [" + std::to_string(p.min) + ", " + std::to_string(p.max) +
+                             "]; give finite bounds with min ≤ max"});
+  } else if (!(p.default_value >= p.min && p.default_value <= p.max)) {
+    out.push_back({what, "has the default " + std::to_string(p.default_value) + " outside its range [" +
+                             std::to_string(p.min) + ", " + std::to_string(p.max) + "]"});
+  }
+}
+
+// Declared inputs, actions and parameters: unique names, sane ranges, an action for every input,
+// and every emitted action declared.
+void check_declarations(const AutomatonSpec& spec, std::vector<ValidationProblem>& out) {
+  const AutomatonInterface& d = spec.declarations;
+  std::set<std::string> names;
+  for (const InputSpec& input : d.inputs) {
+    const std::string culprit = "input '" + input.name + "'";
+    if (input.name.empty()) out.push_back({"input #" + std::to_string(names.size()), "has an empty name"});
+    if (!names.insert("input " + input.name).second) out.push_back({culprit, "is declared twice"});
+    if (!input.apply) out.push_back({culprit, "has no action; give it one with apply(...)"});
+    std::set<std::string> parameters;
+    for (const ParameterSpec& p : input.parameters) {
+      check_parameter(p, culprit, out);
+      if (!parameters.insert(p.name).second) out.push_back({culprit, "declares parameter '" + p.name + "' twice"});
+    }
+  }
+  for (const ParameterSpec& p : d.parameters) {
+    check_parameter(p, "automaton '" + spec.name + "'", out);
+    if (!names.insert("parameter " + p.name).second) {
+      out.push_back({"parameter '" + p.name + "'", "is declared twice"});
+    }
+  }
+  std::vector<std::string_view> declared;
+  for (const ActionSpec& a : d.actions) {
+    if (a.name.empty()) out.push_back({"automaton '" + spec.name + "'", "declares an action with an empty name"});
+    if (!names.insert("action " + a.name).second) out.push_back({"action '" + a.name + "'", "is declared twice"});
+    declared.push_back(a.name);
+  }
+  auto check_emitted = [&](const std::string& action, const std::string& culprit) {
+    if (d.action_index(action) >= 0) return;
+    out.push_back({culprit, "emits action '" + action +
+                                "', which the automaton does not declare; declare it with "
+                                "AutomatonBuilder::action(\"" +
+                                action + "\", \"what it commands\")" + did_you_mean(action, declared)});
+  };
+  for (const auto& loc : spec.locations) {
+    for (const std::string& a : loc.entry_actions) check_emitted(a, "location '" + loc.name + "' (entry)");
+  }
+  for (const auto& e : spec.edges) {
+    for (const std::string& a : e.edge.actions) check_emitted(a, edge_culprit(e));
   }
 }
 
@@ -127,6 +186,7 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     if (!(te.phase_s >= 0.0)) out.push_back({culprit, "has a negative phase; it must be ≥ 0"});
     if (!te.action) out.push_back({culprit, "has no action"});
   }
+  check_declarations(spec, out);
   return out;
 }
 

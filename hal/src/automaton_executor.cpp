@@ -38,6 +38,7 @@ AutomatonExecutor::AutomatonExecutor(const HybridAutomaton& automaton, Automaton
     for (const TimeEvent& e : automaton_.time_events()) config_.time_events.push_back(e.name);
   }
   (void)TickGrid(automaton_, config_.semantics, config_.semantics.start_time_s, config_.time_events);
+  check_timeline(automaton_.declarations(), config_.inputs);
 }
 
 std::vector<std::string> AutomatonExecutor::emitted_actions() const {
@@ -133,6 +134,7 @@ void AutomatonExecutor::execute(AutomatonExecutorReport& report, ExecutionContex
   const SimulationOptions& options = config_.semantics;
   DiscreteStepper stepper(automaton_, options, record);
   TickGrid grid(automaton_, options, options.start_time_s, config_.time_events);
+  grid.add_inputs(config_.inputs);
   std::size_t handled = 0;
   const double wall_start = clock_.now_s();
   double end = options.end_time_s;

@@ -10,18 +10,13 @@ namespace trady::hal {
 namespace {
 
 HybridAutomaton flows_of(const HybridAutomaton& automaton) {
-  AutomatonSpec spec;
-  spec.name = automaton.name() + " (flows)";
-  for (LocationId v = 0; v < automaton.location_count(); ++v) {
-    Location location = automaton.location(v);
-    location.invariant = Predicate{};
-    location.entry_actions.clear();
-    spec.locations.push_back(std::move(location));
-  }
-  spec.initial_location = automaton.location(automaton.initial_location()).name;
-  spec.initial_state = automaton.initial_state();
-  spec.discrete_names = automaton.discrete_names();
-  spec.initial_discrete = automaton.initial_discrete();
+  AutomatonSpec spec = automaton.to_spec();
+  spec.name += " (flows)";
+  for (Location& location : spec.locations) location.invariant = Predicate{};
+  spec.edges.clear();
+  spec.time_events.clear();
+  spec.declarations.inputs.clear();
+  spec.abstract_state_factory = nullptr;
   return HybridAutomaton::from_spec(std::move(spec));
 }
 

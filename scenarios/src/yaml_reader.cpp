@@ -5,27 +5,13 @@
 #include <limits>
 #include <system_error>
 
+#include "trady/automata/names.hpp"
+
 namespace trady {
 namespace {
 
 std::string join_path(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
-}
-
-/// Levenshtein distance, for "did you mean" hints.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 }  // namespace
@@ -103,16 +89,9 @@ YamlEntries YamlReader::map(const YamlEntry& entry, std::initializer_list<std::s
     const std::string name = key.Scalar();
     const std::string path = join_path(entry.path, name);
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string hint;
-      std::size_t best = 3;  // suggest only near misses
-      for (std::string_view candidate : known) {
-        const std::size_t d = edit_distance(name, candidate);
-        if (d < best) {
-          best = d;
-          hint = "; did you mean '" + std::string(candidate) + "'?";
-        }
-      }
-      fail(key.Mark(), path, "unknown key; known keys here: " + join(known) + hint);
+      fail(key.Mark(), path,
+           "unknown key; known keys here: " + join(known) +
+               did_you_mean(name, std::vector<std::string_view>(known.begin(), known.end())));
     }
     if (entries.contains(name)) fail(key.Mark(), path, "duplicate key; give each key once");
     marks_[path] = key.Mark();

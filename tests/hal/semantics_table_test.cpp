@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ struct Case {
   double end_time_s = 1.0;
   Expected continuous;
   Expected sampled;  ///< the simulator in sampled semantics and the executor
+  InputTimeline inputs = {};
 };
 
 std::vector<Case> cases() {
@@ -122,6 +124,7 @@ std::vector<Case> cases() {
                      b.location("a").states({"x"}).flow(unit_speed);
                      b.location("b").states({"x"}).flow(unit_speed).on_entry("arrived");
                      b.edge("a", "b").on("go").when(at_least(0.25)).action("leave");
+                     b.action("leave", "the edge's command").action("arrived", "the entry command");
                      b.initial("a", zero(1));
                      return b.build();
                    },
@@ -295,6 +298,23 @@ std::vector<Case> cases() {
                    1.0,
                    {RunStatus::kCompleted, {{"go", 0.25}}, "b", {"guard_holds_on_entry"}, ""},
                    {RunStatus::kCompleted, {{"go", 0.3}, {"late", 0.4}}, "c", {}, ""}});
+  table.push_back({"an input applies at its own instant and an urgent edge it enables fires there",
+                   [] {
+                     AutomatonBuilder b("input");
+                     b.location("a").states({"x", "k"}).flow(unit_speed);
+                     b.location("b").states({"x", "k"}).flow(unit_speed).on_entry("kicked");
+                     b.input("kick")
+                         .parameter("amount", "", 1.0, 0.0, 5.0, "what k becomes")
+                         .apply([](Tick& tick, std::span<const double> args) { tick.state[1] = args[0]; });
+                     b.action("kicked", "the kick arrived");
+                     b.edge("a", "b").on("react").when(Predicate::component_at_least("k ≥ 1", 1, 1.0)).urgent();
+                     b.initial("a", zero(2));
+                     return b.build();
+                   },
+                   1.0,
+                   {RunStatus::kCompleted, {{"react", 0.45}}, "b", {}, ""},
+                   {RunStatus::kCompleted, {{"react", 0.45}}, "b", {}, ""},
+                   {{0.2, "kick", {0.5}}, {0.45, "kick", {2.0}}}});
   return table;
 }
 
@@ -331,12 +351,13 @@ Driven drive(const Case& c, const HybridAutomaton& h, Driver driver) {
   if (driver != Driver::kExecutor) {
     const auto semantics =
         driver == Driver::kSimulatorContinuous ? GuardSemantics::kContinuous : GuardSemantics::kSampled;
-    return {Simulator(h, options_for(c, semantics)).run(), {}};
+    return {Simulator(h, options_for(c, semantics)).run(c.inputs), {}};
   }
   hal::FlowWorld world(h, options_for(c, GuardSemantics::kSampled));
   hal::SimulatedClock clock;
   hal::AutomatonExecutorConfig config;
   config.semantics = options_for(c, GuardSemantics::kSampled);
+  config.inputs = c.inputs;
   hal::AutomatonExecutor executor(h, config, world, clock);
   Driven out;
   for (const std::string& action : executor.emitted_actions()) {
@@ -389,6 +410,8 @@ TEST_P(SemanticsTable, RuleHolds) {
     EXPECT_EQ(e.actions, actions);
     EXPECT_EQ(e.post_state.size(), h.location(e.to).dimension);
   }
+
+  EXPECT_EQ(r.statistics.inputs, static_cast<long>(c.inputs.size()));
 
   if (driver == Driver::kExecutor) {
     // The executor takes the simulator's sampled jumps exactly, and sends every emitted action.

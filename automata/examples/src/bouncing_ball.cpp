@@ -46,6 +46,7 @@ HybridAutomaton make_bouncing_ball(const BouncingBallParameters& p) {
         return y;
       })
       .action("impact");
+  b.action("impact", "the ball hits the ground");
   b.initial("falling", (StateVector(2) << p.initial_height_m, 0.0).finished());
   return b.build();
 }

@@ -40,6 +40,7 @@ HybridAutomaton make_merging_bodies(const MergingBodiesParameters& p) {
         return y;
       })
       .action("latch");
+  b.action("latch", "the coupling latches the two bodies together");
   b.initial("separate",
             (StateVector(4) << p.position_1_m, p.velocity_1_mps, p.position_2_m, p.velocity_2_mps).finished());
   return b.build();

@@ -42,6 +42,7 @@ HybridAutomaton make_thermostat(const ThermostatParameters& p) {
       .on("rest")
       .when(Predicate::component_at_least("x ≥ high", 0, p.high_threshold))
       .action("heater_off");
+  b.action("heater_on", "switch the heater on").action("heater_off", "switch the heater off");
   b.initial("off", (StateVector(1) << p.initial_temperature).finished());
   return b.build();
 }

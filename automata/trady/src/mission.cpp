@@ -626,6 +626,14 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   };
 
   AutomatonBuilder b("trady_mission");
+  // What the FSM commands (a deployment binds each to a device command or to the log).
+  b.action("magnet_on", "energise the docking magnet (lock)")
+      .action("pegs_in", "drive the locking pegs in (lock)")
+      .action("magnet_off", "release the docking magnet")
+      .action("pegs_out", "pull the locking pegs out")
+      .action("switch_to_assembled", "the controllers switch to the assembled body (informational)")
+      .action("switch_to_unit", "the controllers switch back to the units (informational)")
+      .action("abort", "the mission aborted: hold position (informational)");
   for (const char* name : {loc::kSeparated, loc::kStandby, loc::kApproach}) {
     b.location(name).states(separate_names).flow(flow_separate);
   }

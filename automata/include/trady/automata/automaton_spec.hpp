@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "trady/automata/declarations.hpp"
 #include "trady/automata/edge.hpp"
 #include "trady/automata/location.hpp"
 #include "trady/automata/time_event.hpp"
@@ -31,6 +32,9 @@ struct AutomatonSpec {
   std::vector<std::string> discrete_names;
   StateVector initial_discrete;
   std::vector<TimeEvent> time_events;
+  /// Declared inputs, actions and parameters. Every action an edge or an entry action emits must
+  /// be declared here.
+  AutomatonInterface declarations;
   /// Makes a run's initial abstract state (see ExecutionContext::abstract_state); may be empty.
   std::function<std::any()> abstract_state_factory;
 };

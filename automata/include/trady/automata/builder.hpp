@@ -63,6 +63,21 @@ class EdgeBuilder {
 };
 
 /// Collects an AutomatonSpec; build() validates it.
+/// Declares one input: its parameters (in the order a timeline gives the arguments) and what it does.
+class InputBuilder {
+ public:
+  /// A parameter [unit] with its default and closed range [min, max].
+  InputBuilder& parameter(std::string name, std::string unit, double default_value, double min, double max,
+                          std::string description = "");
+  InputBuilder& apply(InputAction action);
+  InputBuilder& describe(std::string description);
+
+ private:
+  friend class AutomatonBuilder;
+  explicit InputBuilder(InputSpec* spec) : spec_(spec) {}
+  InputSpec* spec_;
+};
+
 class AutomatonBuilder {
  public:
   explicit AutomatonBuilder(std::string name);
@@ -73,6 +88,13 @@ class AutomatonBuilder {
   EdgeBuilder edge(std::string source, std::string target);
   AutomatonBuilder& initial(std::string location, StateVector x0);
   AutomatonBuilder& discrete(std::vector<std::string> names, StateVector initial_values);
+  /// Declares an input event (see trady/automata/declarations.hpp).
+  InputBuilder input(std::string name);
+  /// Declares an action that edges and entry actions may emit (and a deployment must bind).
+  AutomatonBuilder& action(std::string name, std::string description = "");
+  /// Declares a parameter of the automaton [unit] with its default and range.
+  AutomatonBuilder& parameter(std::string name, std::string unit, double default_value, double min, double max,
+                              std::string description = "");
   /// How each run makes its initial abstract state (ExecutionContext::abstract_state).
   AutomatonBuilder& abstract_state(std::function<std::any()> factory);
   /// A periodic time event at phase_s + k·period_s.
@@ -96,6 +118,8 @@ class AutomatonBuilder {
   std::vector<std::string> discrete_names_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
+  std::deque<InputSpec> inputs_;
+  AutomatonInterface declarations_;  ///< actions and parameters (inputs live in inputs_ while building)
   std::function<std::any()> abstract_state_factory_;
 };
 

@@ -18,9 +18,10 @@
 //    must stay inside its invariant: if the invariant does not hold, or the state is on its boundary
 //    with the flow pointing out, an enabled edge must leave; otherwise the run stops with
 //    kInvariantViolation at that instant.
-//  - The tick grid (TickGrid): sample instants origin + j·sample_period_s (sampled semantics) and
-//    time-event ticks phase + k·period; instants within rounding of each other are one instant, at
-//    which the guard sample comes first, then the time events in declaration order.
+//  - The tick grid (TickGrid): sample instants origin + j·sample_period_s (sampled semantics), the
+//    inputs of the run's timeline, and time-event ticks phase + k·period; instants within rounding
+//    of each other are one instant, at which the guard sample comes first, then the inputs in
+//    timeline order, then the time events in declaration order, then settling.
 // Nothing here throws once constructed: every rule returns a StepOutcome.
 
 #include <cstddef>
@@ -32,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "trady/automata/declarations.hpp"
 #include "trady/automata/execution_context.hpp"
 #include "trady/automata/hybrid_automaton.hpp"
 #include "trady/automata/simulation_options.hpp"
@@ -64,14 +66,15 @@ struct CrossedConjunct {
 /// What falls on one instant of the tick grid.
 struct DueAtInstant {
   double time_s = 0.0;
-  bool sample = false;                   ///< a guard sample (sampled semantics)
-  std::vector<std::size_t> time_events;  ///< indices into time_events(), declaration order
-  [[nodiscard]] bool empty() const { return !sample && time_events.empty(); }
+  bool sample = false;                    ///< a guard sample (sampled semantics)
+  std::vector<const InputEvent*> inputs;  ///< inputs of the run's timeline, in timeline order
+  std::vector<std::size_t> time_events;   ///< indices into time_events(), declaration order
+  [[nodiscard]] bool empty() const { return !sample && inputs.empty() && time_events.empty(); }
 };
 
-/// The instants of guard samples and time events from a start time on, as one grid. Ticks are
-/// counted (phase + k·period), never summed, so they do not drift; ticks within 4 ulp·max(1, |t|)
-/// of each other are one instant, at the earliest of them.
+/// The instants of guard samples, inputs and time events from a start time on, as one grid. Ticks
+/// are counted (phase + k·period), never summed, so they do not drift; instants within
+/// 4 ulp·max(1, |t|) of each other are one instant, at the earliest of them.
 class TickGrid {
  public:
   /// All of the automaton's time events, and the guard samples when `options.guard_semantics` is
@@ -81,6 +84,10 @@ class TickGrid {
   /// @throws std::invalid_argument naming an event the automaton does not have.
   TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s,
            const std::vector<std::string>& events);
+
+  /// Adds the inputs of `timeline` at or after the grid's start (the timeline must outlive the grid
+  /// and be in time order: check_timeline()).
+  void add_inputs(const InputTimeline& timeline);
 
   /// The next instant (+∞ when the grid is empty).
   [[nodiscard]] double next() const noexcept { return next_; }
@@ -103,6 +110,9 @@ class TickGrid {
   void update_next() noexcept;
 
   std::vector<Clock> clocks_;  ///< the sample clock first, then time events in declaration order
+  const InputTimeline* inputs_ = nullptr;
+  std::size_t next_input_ = 0;
+  double start_s_ = 0.0;
   double next_ = 0.0;
 };
 
@@ -139,8 +149,9 @@ class DiscreteStepper {
   /// Sampled semantics at a guard sample: level-triggered, the highest-priority enabled edge fires
   /// (urgent or not), then settling; no edge and the invariant false stops the run.
   StepOutcome sample(ExecutionContext& context) noexcept;
-  /// The time events `due` lists, in its order, then settling (an action may enable an urgent edge
-  /// or leave the invariant). `random` is the stream the actions draw from (nullptr: context.random).
+  /// The inputs `due` lists (timeline order), then its time events (declaration order), then
+  /// settling (an action may enable an urgent edge or leave the invariant). `random` is the stream
+  /// the actions draw from (nullptr: context.random).
   StepOutcome time_events(ExecutionContext& context, const DueAtInstant& due,
                           std::mt19937_64* random = nullptr) noexcept;
   /// One instant of the grid: sample(), then time_events().

@@ -52,6 +52,11 @@ class HybridAutomaton {
   [[nodiscard]] const std::vector<std::string>& discrete_names() const { return discrete_names_; }
   [[nodiscard]] const StateVector& initial_discrete() const { return initial_discrete_; }
   [[nodiscard]] const std::vector<TimeEvent>& time_events() const { return time_events_; }
+  /// The declared inputs, actions and parameters.
+  [[nodiscard]] const AutomatonInterface& declarations() const { return declarations_; }
+  /// The plain description this automaton was built from (edges in declaration order): to derive
+  /// a variant (instrumented flows, a plant without the FSM) and build it again.
+  [[nodiscard]] AutomatonSpec to_spec() const;
   /// A fresh abstract state for a run (empty std::any when the automaton declares none).
   [[nodiscard]] std::any make_abstract_state() const {
     return abstract_state_factory_ ? abstract_state_factory_() : std::any{};
@@ -81,6 +86,7 @@ class HybridAutomaton {
   std::vector<std::string> discrete_names_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
+  AutomatonInterface declarations_;
   std::function<std::any()> abstract_state_factory_;
 };
 

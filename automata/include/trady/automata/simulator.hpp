@@ -21,6 +21,11 @@ class Simulator {
   [[nodiscard]] SimulationResult run() const;
   /// From `context` (advanced in place to the final time, location and state).
   [[nodiscard]] SimulationResult run(ExecutionContext& context) const;
+  /// With a timeline of the automaton's declared inputs (each applied at its time, after the guard
+  /// sample and before the time events of that instant).
+  /// @throws std::invalid_argument for a timeline check_timeline() rejects.
+  [[nodiscard]] SimulationResult run(const InputTimeline& inputs) const;
+  [[nodiscard]] SimulationResult run(ExecutionContext& context, const InputTimeline& inputs) const;
 
   [[nodiscard]] const SimulationOptions& options() const { return options_; }
   [[nodiscard]] const HybridAutomaton& automaton() const { return automaton_; }

@@ -52,6 +52,7 @@ struct SolverStatistics {
   long reinitializations = 0;  ///< CVodeReInit after a jump or tick (same dimension)
   long solver_rebuilds = 0;    ///< new CVODE instances (dimension changed)
   long time_events = 0;
+  long inputs = 0;  ///< inputs of the run's timeline applied
   long jumps = 0;
   long nondeterministic_choices = 0;  ///< instants where several highest-priority edges were enabled
 };

@@ -55,6 +55,9 @@ struct AutomatonExecutorConfig {
   /// The time events that run onboard, by name (empty: all of the automaton's). The others belong
   /// to the world (a simulated plant's disturbances, say).
   std::vector<std::string> time_events;
+  /// Inputs to apply at their times (a replayed operator session, a test); checked against the
+  /// automaton's declarations when the executor is made.
+  InputTimeline inputs;
   /// Seed of the onboard context's random stream.
   std::uint64_t seed = 0;
 };
