@@ -59,8 +59,8 @@ void check_timeline(const AutomatonInterface& declarations, const InputTimeline&
       if (!(std::isfinite(v) && v >= p.min && v <= p.max)) {
         std::ostringstream msg;
         msg.precision(17);
-        msg << "argument '" << p.name << "' = " << v << (p.unit.empty() ? "" : " " + p.unit) << " is outside its range ["
-            << p.min << ", " << p.max << "]";
+        msg << "argument '" << p.name << "' = " << v << (p.unit.empty() ? "" : " " + p.unit)
+            << " is outside its range [" << p.min << ", " << p.max << "]";
         fail(msg.str());
       }
     }
