@@ -26,13 +26,14 @@ class DeployParser : public YamlReader {
     const YamlEntries top = map(root, {"hal"});
     const YamlEntry* hal = find(top, "hal");
     if (!hal) return c;
-    const YamlEntries m = map(
-        *hal, {"backend", "realtime", "executor", "servos", "escs", "pwm", "state", "emulated_servo_speed_raw_per_s"});
+    const YamlEntries m = map(*hal, {"backend", "realtime", "executor", "servos", "escs", "pwm", "state", "actions",
+                                     "emulated_servo_speed_raw_per_s"});
     if (const YamlEntry* e = find(m, "backend")) c.backend = backend(*e);
     read(m, "realtime", c.realtime);
     read(m, "emulated_servo_speed_raw_per_s", c.emulated_servo_speed_raw_per_s);
     if (const YamlEntry* e = find(m, "executor")) executor(*e, c.executor);
     if (const YamlEntry* e = find(m, "servos")) servos(*e, c);
+    if (const YamlEntry* e = find(m, "actions")) actions(*e, c.executor.actions);
     if (const YamlEntry* e = find(m, "escs")) escs(*e, c);
     if (const YamlEntry* e = find(m, "pwm")) pwm(*e, c.pwm);
     if (const YamlEntry* e = find(m, "state")) {
@@ -51,6 +52,23 @@ class DeployParser : public YamlReader {
     if (v == "serial") return HalBackend::kSerial;
     if (v == "pwm") return HalBackend::kPwm;
     fail(e, "expected sim, emulated, serial or pwm, got '" + v + "'");
+  }
+
+  // hal.actions: {action: command, ...} over the defaults; any action name (the executor checks it
+  // against the automaton's declarations), a known command.
+  void actions(const YamlEntry& e, std::map<std::string, ActionCommand>& bindings) {
+    if (!e.value.IsMap()) fail(e, "expected a map of action: command, got " + describe(e.value));
+    for (auto it = e.value.begin(); it != e.value.end(); ++it) {
+      const YamlEntry key{it->first, it->first.Mark(), e.path};
+      const YamlEntry value{it->second, it->second.Mark(), e.path + "." + it->first.as<std::string>("")};
+      const std::string action = text(key);
+      const std::string command = text(value);
+      const auto parsed = action_command(command);
+      if (!parsed) {
+        fail(value, "expected magnet_lock, magnet_unlock, pegs_lock, pegs_unlock or log, got '" + command + "'");
+      }
+      bindings[action] = *parsed;
+    }
   }
 
   void executor(const YamlEntry& e, ExecutorConfig& c) {
@@ -258,7 +276,9 @@ std::string to_yaml(const DeployConfig& c) {
     << "    stop_us: " << c.pwm.stop_us << "\n"
     << "    min_pulse_us: " << c.pwm.min_pulse_us << "\n"
     << "    max_pulse_us: " << c.pwm.max_pulse_us << "\n"
-    << "  state:                     # UDP datagrams 'trady_state <female 13> <male 13> [pair 13]'\n"
+    << "  actions:                   # what each action of the FSM commands\n";
+  for (const auto& [action, command] : c.executor.actions) o << "    " << action << ": " << to_string(command) << "\n";
+  o << "  state:                     # UDP datagrams 'trady_state <female 13> <male 13> [pair 13]'\n"
     << "    bind_address: '" << c.state.bind_address << "'\n"
     << "    port: " << c.state.port << "\n";
   return o.str();

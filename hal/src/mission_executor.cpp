@@ -92,6 +92,14 @@ void ExecutorConfig::validate(const MissionConfig& mission) const {
 }
 
 namespace {
+constexpr std::pair<ActionCommand, const char*> kActionCommands[] = {
+    {ActionCommand::kMagnetLock, "magnet_lock"},
+    {ActionCommand::kMagnetUnlock, "magnet_unlock"},
+    {ActionCommand::kPegsLock, "pegs_lock"},
+    {ActionCommand::kPegsUnlock, "pegs_unlock"},
+    {ActionCommand::kLog, "log"},
+};
+
 SimulationOptions onboard_semantics(const MissionConfig& mission) {
   SimulationOptions o = mission_simulation_options(mission);
   o.guard_semantics = GuardSemantics::kSampled;  // guards are sampled on hardware
@@ -108,6 +116,30 @@ MissionConfig onboard_mission(MissionConfig mission, const ExecutorConfig& confi
   return mission;
 }
 }  // namespace
+
+const char* to_string(ActionCommand command) noexcept {
+  for (const auto& [c, name] : kActionCommands) {
+    if (c == command) return name;
+  }
+  return "unknown";
+}
+
+std::optional<ActionCommand> action_command(std::string_view name) noexcept {
+  for (const auto& [c, n] : kActionCommands) {
+    if (name == n) return c;
+  }
+  return std::nullopt;
+}
+
+std::map<std::string, ActionCommand> default_action_bindings() {
+  return {{"magnet_on", ActionCommand::kMagnetLock},
+          {"pegs_in", ActionCommand::kPegsLock},
+          {"magnet_off", ActionCommand::kMagnetUnlock},
+          {"pegs_out", ActionCommand::kPegsUnlock},
+          {"switch_to_assembled", ActionCommand::kLog},
+          {"switch_to_unit", ActionCommand::kLog},
+          {"abort", ActionCommand::kLog}};
+}
 
 MissionExecutor::MissionExecutor(const MissionConfig& mission, ExecutorConfig config, std::unique_ptr<EscBank> escs,
                                  std::unique_ptr<DockingServos> servos, std::unique_ptr<StateSource> state,
@@ -126,6 +158,15 @@ MissionExecutor::MissionExecutor(const MissionConfig& mission, ExecutorConfig co
   config_.validate(mission_);
   if (!escs_.has_device() || !servos_.has_device() || !state_.has_device()) {
     throw std::invalid_argument("MissionExecutor: an ESC bank, docking servos and a state source are required");
+  }
+  for (const auto& [action, command] : config_.actions) {
+    if (automaton_->declarations().action_index(action) < 0) {
+      std::string declared;
+      for (const ActionSpec& a : automaton_->declarations().actions)
+        declared += (declared.empty() ? "" : ", ") + a.name;
+      throw std::invalid_argument("executor configuration: hal.actions." + action +
+                                  ": the mission declares no such action (it declares: " + declared + ")");
+    }
   }
   if (escs_.get()->rotor_count() != L::kRotors) {
     throw std::invalid_argument("MissionExecutor: the ESC bank drives " + std::to_string(escs_.get()->rotor_count()) +
@@ -173,6 +214,13 @@ bool MissionExecutor::arm(ExecutorReport& report) {
     safety(clock_.now_s(), report.message);
     return false;
   };
+  for (const ActionSpec& a : automaton_->declarations().actions) {
+    if (!config_.actions.count(a.name)) {
+      return refuse("action '" + a.name + "' (" + a.description +
+                    ") has no binding; bind it under hal.actions in the deploy configuration (magnet_lock, "
+                    "magnet_unlock, pegs_lock, pegs_unlock or log)");
+    }
+  }
   if (!escs_.get()->range_configured()) {
     return refuse("the ESC bank has no configured command range (set its min/max pulse and thrust curve)");
   }
@@ -322,10 +370,25 @@ void MissionExecutor::handle_fired(ExecutorReport& report) {
       log_->event(e.time_s, automaton_->location(e.from).name, automaton_->location(e.to).name, e.label, actions);
     }
     for (const std::string& a : e.actions) {
-      if (a == "magnet_on") command_servo(DockingServo::kMagnet, true, e.label, report);
-      if (a == "pegs_in") command_servo(DockingServo::kPegs, true, e.label, report);
-      if (a == "magnet_off") command_servo(DockingServo::kMagnet, false, e.label, report);
-      if (a == "pegs_out") command_servo(DockingServo::kPegs, false, e.label, report);
+      const auto binding = config_.actions.find(a);
+      if (binding == config_.actions.end()) continue;  // arming checked every declared action
+      switch (binding->second) {
+        case ActionCommand::kMagnetLock:
+          command_servo(DockingServo::kMagnet, true, e.label, report);
+          break;
+        case ActionCommand::kMagnetUnlock:
+          command_servo(DockingServo::kMagnet, false, e.label, report);
+          break;
+        case ActionCommand::kPegsLock:
+          command_servo(DockingServo::kPegs, true, e.label, report);
+          break;
+        case ActionCommand::kPegsUnlock:
+          command_servo(DockingServo::kPegs, false, e.label, report);
+          break;
+        case ActionCommand::kLog:
+          safety(now_mission_s_, "action " + a + " (" + e.label + ")");
+          break;
+      }
     }
   }
 }

@@ -58,6 +58,26 @@ TEST(DeployConfig, RoundTripsThroughYaml) {
   EXPECT_EQ(to_yaml(back), to_yaml(d));
 }
 
+TEST(DeployConfig, ActionBindingsOverrideTheDefaultsAndBadCommandsAreNamed) {
+  // GIVEN a configuration that logs abort (the default) and binds pegs_out to the magnet
+  const DeployConfig d = parse_deploy_config("hal:\n  actions:\n    pegs_out: magnet_unlock\n", "deploy.yaml");
+  EXPECT_EQ(d.executor.actions.at("pegs_out"), ActionCommand::kMagnetUnlock);
+  EXPECT_EQ(d.executor.actions.at("magnet_on"), ActionCommand::kMagnetLock);  // untouched default
+  EXPECT_EQ(d.executor.actions.at("abort"), ActionCommand::kLog);
+  // AND the printed configuration reads back with the same bindings
+  EXPECT_EQ(parse_deploy_config(to_yaml(d), "printed").executor.actions, d.executor.actions);
+  // AND an unknown command names the file, line and key, and the commands there are
+  try {
+    (void)parse_deploy_config("hal:\n  actions:\n    pegs_out: pegs_wiggle\n", "deploy.yaml");
+    FAIL() << "an unknown action command was accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("deploy.yaml:3"), std::string::npos) << what;
+    EXPECT_NE(what.find("hal.actions.pegs_out"), std::string::npos) << what;
+    EXPECT_NE(what.find("pegs_unlock"), std::string::npos) << what;
+  }
+}
+
 TEST(DeployConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("hal:\n  servos:\n    magnet_id: 40\n")
                 .find("deploy.yaml:3:5: hal.servos.magnet_id: expected a "

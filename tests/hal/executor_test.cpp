@@ -187,6 +187,33 @@ TEST(MissionExecutor, RefusesToArmWithoutAFreshState) {
   for (double t : rig.escs->last_thrusts()) EXPECT_EQ(t, 0.0);  // never spun up
 }
 
+TEST(MissionExecutor, RefusesToArmWhileAnActionHasNoBinding) {
+  // GIVEN a configuration without a binding for the declared action pegs_out
+  ExecutorConfig config = quick();
+  config.actions.erase("pegs_out");
+  SilRig rig(sampled_default(), config);
+  // WHEN asked to fly THEN it refuses to arm, naming the action and where to bind it, and never spins up
+  const ExecutorReport report = rig.executor->run();
+  EXPECT_EQ(report.outcome, ExecutorOutcome::kArmingRefused);
+  EXPECT_NE(report.message.find("action 'pegs_out'"), std::string::npos) << report.message;
+  EXPECT_NE(report.message.find("hal.actions"), std::string::npos) << report.message;
+  EXPECT_TRUE(report.events.empty());
+  EXPECT_TRUE(report.disarmed);
+  for (double t : rig.escs->last_thrusts()) EXPECT_EQ(t, 0.0);
+}
+
+TEST(MissionExecutor, ABindingOfAnUndeclaredActionIsAConfigurationError) {
+  ExecutorConfig config = quick();
+  config.actions["pegs_inn"] = ActionCommand::kPegsLock;
+  try {
+    SilRig rig(sampled_default(), config);
+    FAIL() << "an executor was made with a binding of an action the mission does not declare";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hal.actions.pegs_inn"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pegs_in"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MissionExecutor, StuckServoEndsInAbortByTheDockingTimeout) {
   // GIVEN docking servos that acknowledge but never move WHEN the FSM reaches Docking THEN the servo
   // fault holds the capture back and the docking timeout aborts the mission.

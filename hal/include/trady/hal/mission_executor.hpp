@@ -23,9 +23,12 @@
 // left as it is.
 
 #include <atomic>
+#include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "trady/automata/discrete_semantics.hpp"
@@ -44,6 +47,21 @@
 
 namespace trady::hal {
 
+/// What a declared action of the automaton does on the robot.
+enum class ActionCommand {
+  kMagnetLock,    ///< the magnet servo to its lock position
+  kMagnetUnlock,  ///< the magnet servo to its unlock position (through the docking interlock)
+  kPegsLock,      ///< the pegs servo to its lock position
+  kPegsUnlock,    ///< the pegs servo to its unlock position (through the docking interlock)
+  kLog,           ///< written to the safety log only (informational actions)
+};
+const char* to_string(ActionCommand command) noexcept;
+/// "magnet_lock", "magnet_unlock", "pegs_lock", "pegs_unlock" or "log"; nullopt otherwise.
+std::optional<ActionCommand> action_command(std::string_view name) noexcept;
+/// The mission's bindings: magnet_on/pegs_in lock, magnet_off/pegs_out unlock, the controller
+/// switches and abort to the log.
+std::map<std::string, ActionCommand> default_action_bindings();
+
 struct ExecutorConfig {
   double watchdog_timeout_s = 0.1;  ///< state older than this, or a lost link → descent (> 0)
   double arming_timeout_s = 1.0;    ///< wait this long for a fresh state before refusing to arm
@@ -59,6 +77,10 @@ struct ExecutorConfig {
   bool simulated_sensor_model = true;
   /// Log every n-th control cycle to cycles.csv (≥ 1).
   int log_every_cycles = 1;
+  /// Every action the automaton can emit, bound to a command (`hal.actions` in deploy.yaml). An
+  /// emitted action without a binding refuses arming; a binding of an action the automaton never
+  /// emits is a configuration error.
+  std::map<std::string, ActionCommand> actions = default_action_bindings();
 
   /// @throws std::invalid_argument naming the key and its allowed range.
   void validate(const MissionConfig& mission) const;
