@@ -147,7 +147,8 @@ int main(int argc, char** argv) {
   const trady::HybridAutomaton h = instrumented(config, accounts);
   trady::ExecutionContext context = trady::ExecutionContext::initial(h, config.seed);
   const auto start = Clock::now();
-  const trady::SimulationResult result = trady::Simulator(h, trady::mission_simulation_options(config)).run(context);
+  const trady::SimulationResult result = trady::Simulator(h, trady::mission_simulation_options(config))
+                                             .run(context, trady::mission_input_timeline(config));
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const double overhead = clock_read_cost_s();
   auto net = [overhead](const Account& a) {

@@ -75,7 +75,10 @@ void TickGrid::add(Clock clock, double start_time_s) {
 void TickGrid::add_inputs(const InputTimeline& timeline) {
   inputs_ = &timeline;
   next_input_ = 0;
-  while (next_input_ < timeline.size() && timeline[next_input_].time_s < start_s_) ++next_input_;
+  while (next_input_ < timeline.size() && timeline[next_input_].time_s < start_s_ &&
+         !same_instant(timeline[next_input_].time_s, start_s_)) {
+    ++next_input_;
+  }
   update_next();
 }
 

@@ -149,6 +149,7 @@ MissionExecutor::MissionExecutor(const MissionConfig& mission, ExecutorConfig co
       models_(MissionModels::from(mission_)),
       automaton_(std::make_shared<const HybridAutomaton>(make_mission(mission_))),
       semantics_(onboard_semantics(mission_)),
+      inputs_(mission_input_timeline(mission_)),
       stepper_(*automaton_, semantics_, record_, /*record_jump_samples=*/false),
       onboard_(ExecutionContext::initial(*automaton_, mission_.seed)),
       escs_(std::move(escs)),
@@ -518,6 +519,7 @@ ExecutorReport MissionExecutor::run() noexcept {
     // The instants of the core's tick grid: guard samples and the control tick (the plant's own
     // time events run in the simulated world, not here).
     TickGrid grid(*automaton_, semantics_, 0.0, {kMissionControlEvent});
+    grid.add_inputs(inputs_);
     const double t0 = clock_.now_s();
     cycle_times_.reserve(static_cast<std::size_t>(mission_.end_time_s / dt) + 16);
     jitters_.reserve(cycle_times_.capacity());

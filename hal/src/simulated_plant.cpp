@@ -85,6 +85,7 @@ AutomatonSpec plant_spec(const MissionConfig& config, const std::function<void(T
   spec.discrete_names = mission.discrete_names;
   spec.initial_discrete = mission.initial_discrete;
   spec.abstract_state_factory = mission.abstract_state_factory;
+  spec.declarations.inputs = mission.declarations.inputs;  // the scenario's pushes act on the plant
   for (const TimeEvent& event : mission.time_events) {
     if (event.name == kMissionControlEvent) {
       spec.time_events.push_back(TimeEvent{"hal_io", event.period_s, event.phase_s, io});
@@ -119,6 +120,7 @@ SimulatedPlant::SimulatedPlant(const MissionConfig& config)
   };
   automaton_ = std::make_shared<const HybridAutomaton>(HybridAutomaton::from_spec(plant_spec(config_, io)));
   options_ = mission_simulation_options(config_);
+  timeline_ = mission_input_timeline(config_);
   // The plant's edges are urgent and their guards change only at the I/O tick (latches) or with
   // the clock it restarts there: checking them at every control tick is exact, and keeps CVODE free
   // of root functions, so the plant integrates step for step like `trady simulate` does.
@@ -156,7 +158,7 @@ bool SimulatedPlant::advance_to(double time_s, std::string& error) noexcept {
     SimulationOptions options = options_;
     options.end_time_s = time_s;
     ExecutionContext next = context_;
-    const SimulationResult result = Simulator(*automaton_, options).run(next);
+    const SimulationResult result = Simulator(*automaton_, options).run(next, timeline_);
     if (result.status != RunStatus::kCompleted) {
       error = "plant simulation stopped at t = " + std::to_string(result.final_time_s) + ": " + result.message;
       return false;

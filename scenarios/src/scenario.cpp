@@ -24,26 +24,6 @@
 namespace trady {
 namespace {
 
-// The scenario names of MissionCommand (the `inputs` list).
-constexpr std::pair<std::string_view, MissionCommand> kMissionCommandNames[] = {
-    {"assemble", MissionCommand::kAssemble},
-    {"disassemble", MissionCommand::kDisassemble},
-    {"abort", MissionCommand::kAbort},
-    {"servo_fault", MissionCommand::kServoFault},
-    {"servo_repaired", MissionCommand::kServoRepaired},
-    {"dropout", MissionCommand::kSensorDropout},
-    {"push", MissionCommand::kPush},
-};
-constexpr std::string_view kMissionCommands =
-    "assemble, disassemble, abort, servo_fault, servo_repaired, dropout, push";
-
-std::string command_name(MissionCommand command) {
-  for (const auto& [name, c] : kMissionCommandNames) {
-    if (c == command) return std::string(name);
-  }
-  return "abort";
-}
-
 using Entry = YamlEntry;
 using Entries = YamlEntries;
 
@@ -742,7 +722,7 @@ std::string to_yaml(const MissionConfig& c) {
   } else {
     w.open("inputs");
     for (const TimedInput& i : c.inputs) {
-      std::string text = "{time_s: " + yaml_number(i.time_s) + ", command: " + command_name(i.command);
+      std::string text = "{time_s: " + yaml_number(i.time_s) + ", command: " + std::string(to_string(i.command));
       if (i.command == MissionCommand::kSensorDropout || i.command == MissionCommand::kPush) {
         text += ", ticks: " + std::to_string(i.ticks);
       }

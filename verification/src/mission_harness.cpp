@@ -101,7 +101,8 @@ std::vector<std::string> mission_invariant_violations(const MissionConfig& confi
 MissionHarness::MissionHarness(MissionConfig config, std::function<HybridAutomaton(const MissionConfig&)> build)
     : config_(std::move(config)),
       automaton_(build(config_)),
-      context_(ExecutionContext::initial(automaton_, config_.seed)) {}
+      context_(ExecutionContext::initial(automaton_, config_.seed)),
+      inputs_(mission_input_timeline(config_)) {}
 
 std::string MissionHarness::location() const { return automaton_.location(context_.location).name; }
 
@@ -111,7 +112,7 @@ void MissionHarness::advance(double dt_s) {
   if (finished() || !(dt_s > 0.0)) return;
   SimulationOptions options = mission_simulation_options(config_);
   options.end_time_s = context_.time_s + dt_s;
-  const SimulationResult r = Simulator(automaton_, options).run(context_);
+  const SimulationResult r = Simulator(automaton_, options).run(context_, inputs_);
   for (std::string& message : mission_invariant_violations(config_, automaton_, r)) {
     violations_.push_back(std::move(message));
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "trady/automata/builder.hpp"
@@ -84,8 +85,6 @@ struct MissionMemory {
   std::function<void(double, const std::string&)> progress;
   MissionInputs inputs;
   bool gusts_started = false;
-  std::size_t next_timed_input = 0;  // into MissionModel::timed_inputs (all but pushes)
-  std::size_t next_timed_push = 0;   // into MissionModel::timed_inputs (pushes)
   RigidBodyStateVector last_female_measurement = RigidBodyStateVector::Zero();
   RigidBodyStateVector last_male_measurement = RigidBodyStateVector::Zero();
   MissionLog log;
@@ -120,7 +119,6 @@ struct MissionModel {
   double mechanism_time_s = 0.0;  // magnet and pegs both engaged
   double settle_time_s = 0.0;     // W reaches the settle weight
   std::vector<std::string> location_names;
-  std::vector<TimedInput> timed_inputs;  // config.inputs in time order
 };
 
 Eigen::Vector3d impulse_force(const MissionConfig& c, double t, bool male) {
@@ -325,12 +323,8 @@ void control_tick(const MissionModel& m, Tick& tick) {
   // Inputs: a sensor dropout holds the last measurements; operator commands and a servo fault
   // become latches in the state, consumed by urgent edges after this tick.
   MissionInputs& inputs = memory.inputs;
-  // The scenario's timeline: the operator's commands and the faults here, pushes in the disturbance tick.
-  while (memory.next_timed_input < m.timed_inputs.size() &&
-         m.timed_inputs[memory.next_timed_input].time_s <= tick.time_s) {
-    const TimedInput& input = m.timed_inputs[memory.next_timed_input++];
-    if (input.command != MissionCommand::kPush) inputs.apply(input);
-  }
+  // The declared inputs of the run's timeline (the scenario's `inputs`) have set their requests at
+  // their own instants, before this tick; pushes are the disturbance tick's.
   if (inputs.sensor_dropout_ticks > 0 && memory.started) {
     --inputs.sensor_dropout_ticks;
     female_meas = memory.last_female_measurement;
@@ -462,11 +456,6 @@ void disturbance_tick(const MissionModel& m, Tick& tick) {
   auto& memory = std::any_cast<MissionMemory&>(tick.abstract_state);
   const MissionConfig& c = m.config;
   MissionInputs& inputs = memory.inputs;
-  while (memory.next_timed_push < m.timed_inputs.size() &&
-         m.timed_inputs[memory.next_timed_push].time_s <= tick.time_s) {
-    const TimedInput& input = m.timed_inputs[memory.next_timed_push++];
-    if (input.command == MissionCommand::kPush) inputs.apply(input);
-  }
   if (!memory.gusts_started) {
     memory.female_gust->reset(tick.random);
     memory.male_gust->reset(tick.random);
@@ -553,6 +542,51 @@ UnitFrames measured_frames(const MissionConfig& config, const MissionModels& mod
           c_frame(m, models.male_rotation_c, config.male.position_bias_m)};
 }
 
+namespace {
+
+// The mission's inputs, one per scenario command (kMissionCommandNames): each sets its request in
+// the run's MissionInputs, which the control tick latches into the state (pushes: the disturbance
+// tick adds them to the gusts).
+void declare_inputs(AutomatonBuilder& b) {
+  auto request = [](MissionCommand command) {
+    return [command](Tick& tick, std::span<const double> args) {
+      TimedInput in;
+      in.time_s = tick.time_s;
+      in.command = command;
+      if (command == MissionCommand::kSensorDropout) in.ticks = std::lround(args[0]);
+      if (command == MissionCommand::kPush) {
+        in.on_male = args[0] > 0.5;
+        in.force_n = Eigen::Vector3d(args[1], args[2], args[3]);
+        in.ticks = std::lround(args[4]);
+      }
+      std::any_cast<MissionMemory&>(tick.abstract_state).inputs.apply(in);
+    };
+  };
+  constexpr double kMaxTicks = 1e9;
+  constexpr double kMaxPush_n = 1e6;
+  b.input("assemble").apply(request(MissionCommand::kAssemble)).describe("start the assembly (separated → standby)");
+  b.input("disassemble")
+      .apply(request(MissionCommand::kDisassemble))
+      .describe("start the disassembly (assembled → to_unit)");
+  b.input("abort").apply(request(MissionCommand::kAbort)).describe("abort from any non-terminal location");
+  b.input("servo_fault").apply(request(MissionCommand::kServoFault)).describe("the docking servos stop moving");
+  b.input("servo_repaired").apply(request(MissionCommand::kServoRepaired)).describe("they move again");
+  b.input("dropout")
+      .parameter("ticks", "control ticks", 1.0, 1.0, kMaxTicks, "how long the controllers get no new measurement")
+      .apply(request(MissionCommand::kSensorDropout))
+      .describe("the controllers hold their last measurement");
+  b.input("push")
+      .parameter("unit", "0 female, 1 male", 1.0, 0.0, 1.0, "which unit is pushed")
+      .parameter("force_x_n", "N", 0.0, -kMaxPush_n, kMaxPush_n, "force in {W}")
+      .parameter("force_y_n", "N", 0.0, -kMaxPush_n, kMaxPush_n, "force in {W}")
+      .parameter("force_z_n", "N", 0.0, -kMaxPush_n, kMaxPush_n, "force in {W}")
+      .parameter("ticks", "control ticks", 1.0, 1.0, kMaxTicks, "how long it lasts")
+      .apply(request(MissionCommand::kPush))
+      .describe("a force on one unit, added to its gust");
+}
+
+}  // namespace
+
 AutomatonSpec mission_spec(const MissionConfig& config) {
   auto shared = std::make_shared<MissionModel>();
   MissionModel& mm = *shared;
@@ -583,9 +617,6 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   mm.mechanism.seat_damping_n_s_per_m = mc.seat_damping_n_s_per_m;
   validate(mm.mechanism);
   mm.mechanism_time_s = std::max(mc.magnet_time_s, mc.pegs_time_s);
-  mm.timed_inputs = c.inputs;
-  std::stable_sort(mm.timed_inputs.begin(), mm.timed_inputs.end(),
-                   [](const TimedInput& a, const TimedInput& b) { return a.time_s < b.time_s; });
   const double w = c.controllers.transition_settle_weight;
   mm.settle_time_s = (w / (1.0 - w)) / c.controllers.transition.rate_per_cycle * c.controllers.transition_cycle_s;
   mm.location_names = {loc::kSeparated,   loc::kStandby,   loc::kApproach, loc::kDocking,
@@ -626,6 +657,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   };
 
   AutomatonBuilder b("trady_mission");
+  declare_inputs(b);
   // What the FSM commands (a deployment binds each to a device command or to the log).
   b.action("magnet_on", "energise the docking magnet (lock)")
       .action("pegs_in", "drive the locking pegs in (lock)")
@@ -1034,6 +1066,25 @@ SimulationOptions mission_simulation_options(const MissionConfig& config) {
   return o;
 }
 
+InputEvent to_input_event(const TimedInput& input) {
+  InputEvent e{input.time_s, std::string(to_string(input.command)), {}};
+  if (input.command == MissionCommand::kSensorDropout) e.arguments = {static_cast<double>(input.ticks)};
+  if (input.command == MissionCommand::kPush) {
+    e.arguments = {input.on_male ? 1.0 : 0.0, input.force_n.x(), input.force_n.y(), input.force_n.z(),
+                   static_cast<double>(input.ticks)};
+  }
+  return e;
+}
+
+InputTimeline mission_input_timeline(const MissionConfig& config) {
+  std::vector<TimedInput> sorted = config.inputs;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const TimedInput& a, const TimedInput& b) { return a.time_s < b.time_s; });
+  InputTimeline timeline;
+  for (const TimedInput& input : sorted) timeline.push_back(to_input_event(input));
+  return timeline;
+}
+
 MissionRun run_mission(const MissionConfig& config, const std::function<void(double, const std::string&)>& progress) {
   MissionRun run;
   run.config = config;
@@ -1041,7 +1092,8 @@ MissionRun run_mission(const MissionConfig& config, const std::function<void(dou
   const auto start = std::chrono::steady_clock::now();
   ExecutionContext context = ExecutionContext::initial(*run.automaton, config.seed);
   std::any_cast<MissionMemory&>(context.abstract_state).progress = progress;
-  run.result = Simulator(*run.automaton, mission_simulation_options(config)).run(context);
+  run.result =
+      Simulator(*run.automaton, mission_simulation_options(config)).run(context, mission_input_timeline(config));
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.log = mission_log(context);
   return run;

@@ -195,6 +195,7 @@ class MissionExecutor {
   MissionModels models_;
   std::shared_ptr<const HybridAutomaton> automaton_;
   SimulationOptions semantics_;  ///< sampled guard semantics at the guard period
+  InputTimeline inputs_;         ///< the scenario's inputs, applied at their instants
   SimulationResult record_;      ///< events, warnings, counters, written by stepper_
   DiscreteStepper stepper_;
   std::size_t handled_events_ = 0;

@@ -75,6 +75,7 @@ class SimulatedPlant final : public SimulatedWorld {
   std::shared_ptr<Commands> inputs_;  // read by the automaton's I/O tick
   std::shared_ptr<const HybridAutomaton> automaton_;
   SimulationOptions options_;
+  InputTimeline timeline_;  ///< the scenario's inputs (the plant acts on its pushes)
   ExecutionContext context_;
   bool following_ = false;  ///< follow_automaton() was called: the plant's clocks are the FSM's
   mutable std::mutex mutex_;

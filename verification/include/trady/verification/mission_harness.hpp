@@ -61,6 +61,7 @@ class MissionHarness {
   MissionConfig config_;
   HybridAutomaton automaton_;
   ExecutionContext context_;
+  InputTimeline inputs_;  ///< the scenario's inputs, applied at their instants
   std::vector<EventRecord> events_;
   std::vector<std::string> violations_;
   std::vector<TimedInput> applied_;

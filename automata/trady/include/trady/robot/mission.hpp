@@ -188,6 +188,9 @@ const MissionLog& mission_log(const ExecutionContext& context);
 /// Simulator settings from the configuration (tolerances, semantics at the 40 Hz position period,
 /// trace period, end time, terminal dwell).
 SimulationOptions mission_simulation_options(const MissionConfig& config);
+/// The scenario's `inputs` as a timeline of the mission's declared inputs (stable-sorted by time):
+/// what run_mission, the simulated plant and the executor apply.
+InputTimeline mission_input_timeline(const MissionConfig& config);
 
 /// One finished run with everything needed to report on it.
 struct MissionRun {

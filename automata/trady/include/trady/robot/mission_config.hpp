@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -63,6 +65,26 @@ enum class MissionCommand {
   kSensorDropout,  ///< the controllers get no new measurement for `ticks` control ticks
   kPush,           ///< a force `force_n` on one unit for `ticks` control ticks
 };
+/// The names of the commands: the scenario's `inputs` list and the mission's declared inputs.
+inline constexpr std::pair<std::string_view, MissionCommand> kMissionCommandNames[] = {
+    {"assemble", MissionCommand::kAssemble},
+    {"disassemble", MissionCommand::kDisassemble},
+    {"abort", MissionCommand::kAbort},
+    {"servo_fault", MissionCommand::kServoFault},
+    {"servo_repaired", MissionCommand::kServoRepaired},
+    {"dropout", MissionCommand::kSensorDropout},
+    {"push", MissionCommand::kPush},
+};
+inline constexpr std::string_view kMissionCommands =
+    "assemble, disassemble, abort, servo_fault, servo_repaired, dropout, push";
+/// The name of `command` in kMissionCommandNames.
+[[nodiscard]] constexpr std::string_view to_string(MissionCommand command) {
+  for (const auto& [name, c] : kMissionCommandNames) {
+    if (c == command) return name;
+  }
+  return "abort";
+}
+
 struct TimedInput {
   double time_s = 0.0;  ///< ≥ 0 [s]
   MissionCommand command = MissionCommand::kAbort;
