@@ -154,41 +154,46 @@ DiscreteStepper::DiscreteStepper(const HybridAutomaton& automaton, const Simulat
                                  SimulationResult& record, bool record_jump_samples)
     : automaton_(automaton), options_(options), record_(record), record_jump_samples_(record_jump_samples) {}
 
-// Runs a rule, turning whatever a flow, guard or action throws into a model error at that instant.
-StepOutcome DiscreteStepper::guarded(ExecutionContext& context, const char* what,
-                                     StepOutcome (*rule)(DiscreteStepper& self, ExecutionContext& context)) noexcept {
+// Runs a rule, turning whatever a flow, guard, reset or action throws into a model error at that
+// instant (`what` names the step).
+template <typename Rule>
+StepOutcome DiscreteStepper::guarded(ExecutionContext& context, const std::string& what, Rule rule) noexcept {
+  std::string why;
   try {
-    return rule(*this, context);
+    return rule(context);
   } catch (const std::exception& e) {
-    return StepOutcome{false,
-                       RunStop{RunStatus::kModelError,
-                               std::string("model error in location '") + automaton_.location(context.location).name +
-                                   "' at t = " + format_time(context.time_s) + " (" + what + "): " + e.what()}};
+    why = e.what();
   } catch (...) {
-    return StepOutcome{false,
-                       RunStop{RunStatus::kModelError,
-                               std::string("model error in location '") + automaton_.location(context.location).name +
-                                   "' at t = " + format_time(context.time_s) + " (" + what + "): unknown exception"}};
+    why = "unknown exception";
+  }
+  try {
+    return StepOutcome{false, RunStop{RunStatus::kModelError,
+                                      "model error in location '" + automaton_.location(context.location).name +
+                                          "' at t = " + format_time(context.time_s) + " (" + what + "): " + why}};
+  } catch (...) {
+    return StepOutcome{false, RunStop{}};  // out of memory for the message
   }
 }
 
+// Settles at the context's instant; `jumped` says whether any jump happened since `before` events.
+StepOutcome DiscreteStepper::settled(ExecutionContext& context, bool entered, std::size_t before) {
+  StepOutcome out;
+  out.stop = settle(context, entered);
+  out.jumped = record_.events.size() > before;
+  return out;
+}
+
 StepOutcome DiscreteStepper::begin(ExecutionContext& context) noexcept {
-  return guarded(
-      context, "initial instant", +[](DiscreteStepper& self, ExecutionContext& c) {
-        const std::size_t before = self.record_.events.size();
-        StepOutcome out;
-        out.stop = self.settle(c, /*entered=*/true);
-        out.jumped = self.record_.events.size() > before;
-        return out;
-      });
+  return guarded(context, "initial instant",
+                 [&](ExecutionContext& c) { return settled(c, /*entered=*/true, record_.events.size()); });
 }
 
 StepOutcome DiscreteStepper::crossing(ExecutionContext& context, std::span<const CrossedConjunct> crossed,
                                       bool invariant_exit) noexcept {
-  try {
+  return guarded(context, "guard crossing", [&](ExecutionContext& c) {
     const std::set<CrossedConjunct> located(crossed.begin(), crossed.end());
     const auto chosen = pick(
-        context,
+        c,
         [&](EdgeId e) {
           if (invariant_exit || automaton_.edge(e).urgent) return true;
           auto it = located.lower_bound(CrossedConjunct{e, 0});
@@ -199,99 +204,71 @@ StepOutcome DiscreteStepper::crossing(ExecutionContext& context, std::span<const
         });
     StepOutcome out;
     if (!chosen) {
-      if (invariant_exit) out.stop = invariant_violation(context, "left");
+      if (invariant_exit) out.stop = invariant_violation(c, "left");
       return out;  // a conjunct crossed but the rest of its guard does not hold: the flow goes on
     }
     out.jumped = true;
-    out.stop = jump(context, *chosen);
-    if (!out.stop) out.stop = settle(context, /*entered=*/true);
+    out.stop = jump(c, *chosen);
+    if (!out.stop) out.stop = settle(c, /*entered=*/true);
     return out;
-  } catch (const std::exception& e) {
-    return StepOutcome{false, RunStop{RunStatus::kModelError,
-                                      "model error in location '" + automaton_.location(context.location).name +
-                                          "' at t = " + format_time(context.time_s) + ": " + e.what()}};
-  }
+  });
 }
 
 StepOutcome DiscreteStepper::sample(ExecutionContext& context) noexcept {
-  return guarded(
-      context, "guard sample", +[](DiscreteStepper& self, ExecutionContext& c) {
-        StepOutcome out;
-        const auto e = self.pick(
-            c, [](EdgeId) { return true; }, [](EdgeId, std::size_t) { return false; });
-        if (e) {
-          out.jumped = true;
-          out.stop = self.jump(c, *e);
-          if (!out.stop) out.stop = self.settle(c, /*entered=*/true);
-        } else if (!self.automaton_.location(c.location)
-                        .invariant.holds(c.time_s, c.state, self.options_.guard_tolerance)) {
-          out.stop = self.invariant_violation(c, "was found outside");
-        }
-        return out;
-      });
+  return guarded(context, "guard sample", [&](ExecutionContext& c) {
+    StepOutcome out;
+    const auto e = pick(
+        c, [](EdgeId) { return true; }, [](EdgeId, std::size_t) { return false; });
+    if (e) {
+      out.jumped = true;
+      out.stop = jump(c, *e);
+      if (!out.stop) out.stop = settle(c, /*entered=*/true);
+    } else if (!automaton_.location(c.location).invariant.holds(c.time_s, c.state, options_.guard_tolerance)) {
+      out.stop = invariant_violation(c, "was found outside");
+    }
+    return out;
+  });
 }
 
 StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtInstant& due,
                                          std::mt19937_64* random) noexcept {
   if (due.inputs.empty() && due.time_events.empty()) return {};
-  const auto& declared = automaton_.declarations().inputs;
+  const std::size_t before = record_.events.size();
+  // Runs one input's or time event's action on the context; it may not change the dimension.
+  auto act = [&](const std::string& what, const auto& action) {
+    return guarded(context, what, [&](ExecutionContext& c) {
+      Tick tick{c.time_s, c.location, c.state, c.discrete, random ? *random : c.random, c.abstract_state};
+      action(tick);
+      StepOutcome out;
+      if (c.state.size() != automaton_.location(c.location).dimension) {
+        out.stop =
+            RunStop{RunStatus::kModelError, what + " changed the state dimension at t = " + format_time(c.time_s)};
+      }
+      return out;
+    });
+  };
+  const AutomatonInterface& declared = automaton_.declarations();
   for (const InputEvent* input : due.inputs) {
-    const int k = automaton_.declarations().input_index(input->input);
+    const int k = declared.input_index(input->input);
     if (k < 0) {
       return StepOutcome{
           false, RunStop{RunStatus::kModelError, "input '" + input->input + "' at t = " + format_time(context.time_s) +
                                                      " is not declared by the automaton"}};
     }
-    try {
-      Tick tick{
-          context.time_s,        context.location, context.state, context.discrete, random ? *random : context.random,
-          context.abstract_state};
-      declared[static_cast<std::size_t>(k)].apply(tick, input->arguments);
-    } catch (const std::exception& e) {
-      return StepOutcome{false, RunStop{RunStatus::kModelError,
-                                        "model error in location '" + automaton_.location(context.location).name +
-                                            "' at t = " + format_time(context.time_s) + ": input '" + input->input +
-                                            "' threw: " + e.what()}};
-    }
-    if (context.state.size() != automaton_.location(context.location).dimension) {
-      return StepOutcome{false,
-                         RunStop{RunStatus::kModelError, "input '" + input->input + "' changed the state dimension"}};
-    }
+    const InputSpec& spec = declared.inputs[static_cast<std::size_t>(k)];
+    StepOutcome out = act("input '" + input->input + "'", [&](Tick& tick) { spec.apply(tick, input->arguments); });
+    if (!out.ok()) return out;
     ++record_.statistics.inputs;
   }
-  const auto& events = automaton_.time_events();
   for (std::size_t i : due.time_events) {
-    const TimeEvent& event = events[i];
-    try {
-      Tick tick{
-          context.time_s,        context.location, context.state, context.discrete, random ? *random : context.random,
-          context.abstract_state};
-      event.action(tick);
-    } catch (const std::exception& e) {
-      return StepOutcome{false, RunStop{RunStatus::kModelError,
-                                        "model error in location '" + automaton_.location(context.location).name +
-                                            "' at t = " + format_time(context.time_s) + ": time event '" + event.name +
-                                            "' threw: " + e.what()}};
-    } catch (...) {
-      return StepOutcome{false, RunStop{RunStatus::kModelError,
-                                        "time event '" + event.name +
-                                            "' threw an unknown exception at t = " + format_time(context.time_s)}};
-    }
-    if (context.state.size() != automaton_.location(context.location).dimension) {
-      return StepOutcome{
-          false, RunStop{RunStatus::kModelError, "time event '" + event.name + "' changed the state dimension"}};
-    }
+    const TimeEvent& event = automaton_.time_events()[i];
+    StepOutcome out = act("time event '" + event.name + "'", [&](Tick& tick) { event.action(tick); });
+    if (!out.ok()) return out;
     ++record_.statistics.time_events;
   }
   // An action may have made an urgent guard true, or left the invariant: settle now.
-  return guarded(
-      context, "after time events", +[](DiscreteStepper& self, ExecutionContext& c) {
-        const std::size_t before = self.record_.events.size();
-        StepOutcome out;
-        out.stop = self.settle(c, /*entered=*/false);
-        out.jumped = self.record_.events.size() > before;
-        return out;
-      });
+  return guarded(context, "after the time events",
+                 [&](ExecutionContext& c) { return settled(c, /*entered=*/false, before); });
 }
 
 StepOutcome DiscreteStepper::instant(ExecutionContext& context, const DueAtInstant& due,

@@ -164,8 +164,9 @@ class DiscreteStepper {
   [[nodiscard]] std::optional<double> terminal_entry_s() const noexcept { return terminal_entry_s_; }
 
  private:
-  StepOutcome guarded(ExecutionContext& context, const char* what,
-                      StepOutcome (*rule)(DiscreteStepper& self, ExecutionContext& context)) noexcept;
+  template <typename Rule>
+  StepOutcome guarded(ExecutionContext& context, const std::string& what, Rule rule) noexcept;
+  StepOutcome settled(ExecutionContext& context, bool entered, std::size_t before);
   template <typename Eligible, typename Crossed>
   std::optional<EdgeId> pick(const ExecutionContext& context, Eligible eligible, Crossed crossed);
   std::optional<RunStop> jump(ExecutionContext& context, EdgeId e);
