@@ -12,6 +12,7 @@
 
 #include "mission_outputs.hpp"
 #include "text_table.hpp"
+#include "trady/automata/text_format.hpp"
 
 namespace trady::cli {
 namespace {
@@ -22,13 +23,6 @@ constexpr const char* kSuccessVsNoise = "success_vs_noise";
 constexpr const char* kSuccessVsDownwash = "success_vs_downwash";
 constexpr const char* kDockingTimes = "docking_times";
 constexpr const char* kWorstCaseTrace = "worst_case_trace";
-
-// The shortest text that reads back as the same double (std::to_chars).
-std::string general(double value) {
-  char buffer[64];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return {buffer, end};
-}
 
 // A single-quoted gnuplot string: no escapes inside, a quote doubled.
 std::string quoted(const std::string& text) {
@@ -124,10 +118,10 @@ std::string success_axes(const CampaignReport& r, const std::string& xlabel, con
   const double pad = std::max(0.05, 0.04 * (range.hi - range.lo));
   std::ostringstream s;
   s << "set xlabel " << quoted(xlabel) << "\nset ylabel \"assembly success (probe captured)\"\n"
-    << "set xrange [" << general(range.lo - pad) << ":" << general(range.hi + pad) << "]\n"
+    << "set xrange [" << format_number(range.lo - pad) << ":" << format_number(range.hi + pad) << "]\n"
     << "set yrange [0:1.08]\nset ytics 0.1\nset key outside right top\n"
-    << "overall = " << general(r.assembly.rate())
-    << "\npaper = " << general(static_cast<double>(kPaperAssemblySuccesses) / kPaperTrials) << "\n";
+    << "overall = " << format_number(r.assembly.rate())
+    << "\npaper = " << format_number(static_cast<double>(kPaperAssemblySuccesses) / kPaperTrials) << "\n";
   return s.str();
 }
 
@@ -140,11 +134,11 @@ std::string shade_windows(const SpecificationTrace& t) {
   std::ostringstream s;
   int object = 1;
   for (const auto& [lo, hi] : t.windows_s) {
-    s << "set object " << object++ << " rect from " << general(lo) << ", graph 0 to " << general(hi)
+    s << "set object " << object++ << " rect from " << format_number(lo) << ", graph 0 to " << format_number(hi)
       << ", graph 1 fc rgb '#e6f0fa' fs solid 1.0 noborder behind\n";
   }
   for (double ts : t.switch_times_s) {
-    s << "set arrow from " << general(ts) << ", graph 0 to " << general(ts)
+    s << "set arrow from " << format_number(ts) << ", graph 0 to " << format_number(ts)
       << ", graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'\n";
   }
   return s.str();
@@ -172,7 +166,7 @@ std::vector<std::string> write_campaign_tables(const std::string& directory, con
     }
   }
   std::string times = "docking_time_s\n";
-  for (double t : report.docking_times_s) times += general(t) + '\n';
+  for (double t : report.docking_times_s) times += format_number(t) + '\n';
   write_file_atomically((dir / kDockingTimesCsv).string(), times);
   written.push_back((dir / kDockingTimesCsv).string());
   return written;
@@ -197,7 +191,7 @@ std::string campaign_plot_script(const CampaignReport& r) {
     if (noise != nullptr) range = {std::min(range.lo, noise->range.lo), std::max(range.hi, noise->range.hi)};
     std::ostringstream body;
     // The two series are drawn 1 % of the range apart so that their bars do not hide each other.
-    const std::string shift = general(0.01 * (range.hi - range.lo));
+    const std::string shift = format_number(0.01 * (range.hi - range.lo));
     body << "plot '" << kSuccessByGustCsv << "' using ($3-" << shift
          << "):6:1:2:7:8 with xyerrorbars pt 7 ps 1.2 lw 1.5 lc rgb '#1f77b4' title \"gust σ scale\", \\\n";
     if (noise != nullptr) {
@@ -232,19 +226,20 @@ std::string campaign_plot_script(const CampaignReport& r) {
     long tallest = 0;
     for (const auto& [bin, count] : bins) tallest = std::max(tallest, count);
     std::ostringstream settings;
-    settings << "binwidth = " << general(width) << "\nbin(x) = binwidth * floor(x / binwidth) + binwidth / 2.0\n"
+    settings << "binwidth = " << format_number(width) << "\nbin(x) = binwidth * floor(x / binwidth) + binwidth / 2.0\n"
              << "set style fill solid 0.6 border -1\nset boxwidth binwidth * 0.95\nunset grid\nset grid ytics\n"
-             << "set xrange [" << general(width * std::floor(lo / width) - width) << ":"
-             << general(width * std::ceil(hi / width) + width) << "]\nset yrange [0:*]\n"
+             << "set xrange [" << format_number(width * std::floor(lo / width) - width) << ":"
+             << format_number(width * std::ceil(hi / width) + width) << "]\nset yrange [0:*]\n"
              << "set offsets 0, 0, graph 0.08, 0\n"
              << (tallest <= 10 ? "set ytics 1\n" : "")
              << "set xlabel \"docking time, assemble command → capture [s]\"\n"
              << "set ylabel \"runs\"\nset title "
              << quoted(std::to_string(r.docking_time_s.count) + " captured runs of " + std::to_string(r.runs) +
                        "; dashed lines: the paper's 3–15 s")
-             << "\nset arrow 1 from " << general(kPaperDockingMin_s) << ", graph 0 to " << general(kPaperDockingMin_s)
-             << ", graph 1 nohead dt 2 lw 2 lc rgb 'gray30'\nset arrow 2 from " << general(kPaperDockingMax_s)
-             << ", graph 0 to " << general(kPaperDockingMax_s) << ", graph 1 nohead dt 2 lw 2 lc rgb 'gray30'\n";
+             << "\nset arrow 1 from " << format_number(kPaperDockingMin_s) << ", graph 0 to "
+             << format_number(kPaperDockingMin_s) << ", graph 1 nohead dt 2 lw 2 lc rgb 'gray30'\nset arrow 2 from "
+             << format_number(kPaperDockingMax_s) << ", graph 0 to " << format_number(kPaperDockingMax_s)
+             << ", graph 1 nohead dt 2 lw 2 lc rgb 'gray30'\n";
     figure(gp, kDockingTimes, settings.str(),
            std::string("plot '") + kDockingTimesCsv +
                "' using (bin($1)):(1.0) smooth freq with boxes lc rgb '#4a7ebb' notitle\n");
@@ -278,9 +273,9 @@ std::string worst_case_trace_csv(const SpecificationTrace& t) {
   std::ostringstream o;
   o << "time_s,location,signal,checked,female_z_error_m,male_z_error_m\n";
   for (std::size_t i = 0; i < t.time_s.size(); ++i) {
-    o << general(t.time_s[i]) << ',' << (i < t.locations.size() ? t.locations[i] : std::string()) << ','
-      << (std::isfinite(t.signal[i]) ? general(t.signal[i]) : std::string("nan")) << ',' << (t.checked[i] ? 1 : 0)
-      << ',' << general(t.female_z_error_m[i]) << ',' << general(t.male_z_error_m[i]) << '\n';
+    o << format_number(t.time_s[i]) << ',' << (i < t.locations.size() ? t.locations[i] : std::string()) << ','
+      << (std::isfinite(t.signal[i]) ? format_number(t.signal[i]) : std::string("nan")) << ',' << (t.checked[i] ? 1 : 0)
+      << ',' << format_number(t.female_z_error_m[i]) << ',' << format_number(t.male_z_error_m[i]) << '\n';
   }
   return o.str();
 }
@@ -294,13 +289,13 @@ PlotOutcome render_worst_case_plot(const std::string& directory, const Specifica
                      " (1 time_s, 2 location, 3 signal, 4 checked, 5 female_z_error_m, 6 male_z_error_m)",
                  kWorstCasePlotScript, "1000,800");
   std::ostringstream settings;
-  settings << "limit = " << general(t.limit) << "\nchecked(v, c) = c > 0 ? v : NaN\n";
+  settings << "limit = " << format_number(t.limit) << "\nchecked(v, c) = c > 0 ? v : NaN\n";
   std::ostringstream body;
   body << "set multiplot layout 2,1 title " << quoted(title) << "\n"
        << shade_windows(t) << "set key outside right top\n"
        << "set xlabel \"time [s]\"\nset rmargin at screen 0.74\n";
   if (!t.time_s.empty())
-    body << "set xrange [" << general(t.time_s.front()) << ":" << general(t.time_s.back()) << "]\n";
+    body << "set xrange [" << format_number(t.time_s.front()) << ":" << format_number(t.time_s.back()) << "]\n";
   if (altitude) {
     body << "set ylabel \"mean altitude error [m]\"\n"
          << (t.windows_s.empty()
@@ -314,7 +309,7 @@ PlotOutcome render_worst_case_plot(const std::string& directory, const Specifica
          << "     limit with lines dt 2 lw 2 lc rgb 'black' title sprintf(\"±limit (%.3f m)\", limit), \\\n"
          << "     -limit with lines dt 2 lw 2 lc rgb 'black' notitle\n";
   } else {
-    body << "set ylabel \"lateral error ρ [m]\"\nset yrange [0:" << general(1.3 * t.limit) << "<*]\n"
+    body << "set ylabel \"lateral error ρ [m]\"\nset yrange [0:" << format_number(1.3 * t.limit) << "<*]\n"
          << "set title \"the specification's signal: the probe's lateral error in approach and docking\"\n"
          << "plot '" << kWorstCaseTraceCsv
          << "' using 1:($3) with lines lw 1 lc rgb 'gray50' title \"ρ (approach, docking)\", \\\n"

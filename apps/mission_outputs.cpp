@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/automata/trace_io.hpp"
 #include "trady/scenarios/scenario.hpp"
 
@@ -19,22 +20,6 @@ namespace trady::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// RFC 4180 quoting, only where needed.
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + '"';
-}
-
-std::string number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
 
 // JSON has no infinities or NaN: write them as null.
 nlohmann::json finite_or_null(double value) {
@@ -82,15 +67,7 @@ void write_file(const fs::path& path, const std::function<void(std::ostream&)>& 
 }  // namespace
 
 void write_mission_events_csv(std::ostream& out, const MissionRun& run) {
-  const HybridAutomaton& automaton = *run.automaton;
-  out << "time_s,from,to,label,guard_robustness,actions\n";
-  for (const EventRecord& e : run.result.events) {
-    std::string actions;
-    for (std::size_t i = 0; i < e.actions.size(); ++i) actions += (i ? ";" : "") + e.actions[i];
-    out << number(e.time_s) << ',' << csv_cell(automaton.location(e.from).name) << ','
-        << csv_cell(automaton.location(e.to).name) << ',' << csv_cell(e.label) << ',' << number(e.guard_robustness)
-        << ',' << csv_cell(actions) << '\n';
-  }
+  write_events_csv(out, *run.automaton, run.result);
 }
 
 void write_mission_trace_csv(std::ostream& out, const MissionTable& table) {
@@ -100,9 +77,9 @@ void write_mission_trace_csv(std::ostream& out, const MissionTable& table) {
   out << '\n';
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<double>& row = table.rows[r];
-    out << (row.empty() ? std::string() : number(row[0])) << ','
+    out << (row.empty() ? std::string() : format_number(row[0])) << ','
         << csv_cell(r < table.locations.size() ? table.locations[r] : std::string());
-    for (std::size_t c = 1; c < row.size(); ++c) out << ',' << number(row[c]);
+    for (std::size_t c = 1; c < row.size(); ++c) out << ',' << format_number(row[c]);
     out << '\n';
   }
 }

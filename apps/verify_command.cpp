@@ -18,6 +18,7 @@
 #include "mission_outputs.hpp"
 #include "simulate_command.hpp"
 #include "text_table.hpp"
+#include "trady/automata/text_format.hpp"
 #include "trady/verification/campaign.hpp"
 #include "trady/verification/campaign_report.hpp"
 #include "trady/verification/graph_checks.hpp"
@@ -38,12 +39,6 @@ constexpr int kBarWidth = 20;             // characters between the brackets
 constexpr const char* kReportMarkdownFile = "report.md";
 constexpr const char* kReportJsonFile = "report.json";
 constexpr const char* kRunsCsvFile = "runs.csv";
-
-std::string general(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
 
 std::string percent(double rate) { return format_fixed(100.0 * rate, 1) + " %"; }
 
@@ -295,9 +290,9 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
                                 ")");
   }
   if (!(options.theta - kReportSprtDelta > 0.0 && options.theta + kReportSprtDelta < 1.0)) {
-    throw std::invalid_argument("--theta must be in (" + general(kReportSprtDelta) + ", " +
-                                general(1.0 - kReportSprtDelta) + ") (the SPRT tests θ ± " + general(kReportSprtDelta) +
-                                "; got " + general(options.theta) + ")");
+    throw std::invalid_argument("--theta must be in (" + format_number(kReportSprtDelta) + ", " +
+                                format_number(1.0 - kReportSprtDelta) + ") (the SPRT tests θ ± " +
+                                format_number(kReportSprtDelta) + "; got " + format_number(options.theta) + ")");
   }
   ScenarioOverrides overrides;
   overrides.end_time_s = options.end_time_s;
@@ -374,8 +369,8 @@ std::string progress_bar_line(long done, long total, double elapsed_s) {
 std::string campaign_command_line(const VerifyCommandOptions& options) {
   std::string line =
       "trady verify --runs " + std::to_string(options.runs.value_or(0)) + " --seed " + std::to_string(options.seed);
-  if (options.theta != VerifyCommandOptions{}.theta) line += " --theta " + general(options.theta);
-  if (options.end_time_s) line += " --end-time " + general(*options.end_time_s);
+  if (options.theta != VerifyCommandOptions{}.theta) line += " --theta " + format_number(options.theta);
+  if (options.end_time_s) line += " --end-time " + format_number(*options.end_time_s);
   if (!options.scenario_path.empty()) line += " " + options.scenario_path;
   return line;
 }

@@ -10,6 +10,7 @@ trady_add_library(automata
     src/discrete_semantics.cpp
     src/names.cpp
     src/simulator.cpp
+    src/text_format.cpp
     src/trace.cpp
     src/trace_io.cpp
   PUBLIC_DEPS trady::guards Eigen3::Eigen Boost::graph

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trady/automata/text_format.hpp"
+
 namespace trady {
 namespace {
 
@@ -45,21 +47,6 @@ std::vector<std::string> state_columns(const HybridAutomaton& automaton) {
   return names;
 }
 
-void write_number(std::ostream& out, double v) {
-  if (std::isfinite(v)) {
-    out << v;
-  } else {
-    out << (std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
-  }
-}
-
-void write_state_cell(std::ostream& out, const StateVector& x) {
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (i) out << ';';
-    write_number(out, x[i]);
-  }
-}
-
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json state_json(const StateVector& x) {
@@ -82,34 +69,36 @@ std::string warnings_to_json(const std::vector<RunWarning>& warnings) { return w
 
 void write_trace_csv(std::ostream& out, const HybridAutomaton& automaton, const SimulationResult& result) {
   const auto columns = state_columns(automaton);
-  out.precision(17);
   out << "time_s,location,kind";
-  for (const auto& c : columns) out << ',' << c;
+  for (const auto& c : columns) out << ',' << csv_cell(c);
   out << '\n';
   for (const auto& s : result.trace) {
-    out << s.time_s << ',' << automaton.location(s.location).name << ',' << kind_name(s.kind);
+    out << format_number(s.time_s) << ',' << csv_cell(automaton.location(s.location).name) << ',' << kind_name(s.kind);
     for (std::size_t i = 0; i < columns.size(); ++i) {
       out << ',';
-      if (static_cast<Eigen::Index>(i) < s.state.size()) write_number(out, s.state[static_cast<Eigen::Index>(i)]);
+      if (static_cast<Eigen::Index>(i) < s.state.size()) out << format_number(s.state[static_cast<Eigen::Index>(i)]);
     }
     out << '\n';
   }
   out.flush();
 }
 
+std::string events_csv_header() {
+  return "time_s,iteration,from,to,label,guard_robustness,actions,pre_state,post_state";
+}
+
+std::string events_csv_row(const HybridAutomaton& automaton, const EventRecord& e) {
+  std::string actions;
+  for (std::size_t i = 0; i < e.actions.size(); ++i) actions += (i ? ";" : "") + e.actions[i];
+  return format_number(e.time_s) + ',' + std::to_string(e.iteration) + ',' + csv_cell(automaton.location(e.from).name) +
+         ',' + csv_cell(automaton.location(e.to).name) + ',' + csv_cell(e.label) + ',' +
+         format_number(e.guard_robustness) + ',' + csv_cell(actions) + ',' + state_cell(e.pre_state) + ',' +
+         state_cell(e.post_state);
+}
+
 void write_events_csv(std::ostream& out, const HybridAutomaton& automaton, const SimulationResult& result) {
-  out.precision(17);
-  out << "time_s,iteration,from,to,label,guard_robustness,pre_state,post_state\n";
-  for (const auto& e : result.events) {
-    out << e.time_s << ',' << e.iteration << ',' << automaton.location(e.from).name << ','
-        << automaton.location(e.to).name << ',' << e.label << ',';
-    write_number(out, e.guard_robustness);
-    out << ',';
-    write_state_cell(out, e.pre_state);
-    out << ',';
-    write_state_cell(out, e.post_state);
-    out << '\n';
-  }
+  out << events_csv_header() << '\n';
+  for (const auto& e : result.events) out << events_csv_row(automaton, e) << '\n';
   out.flush();
 }
 

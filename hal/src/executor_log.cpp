@@ -1,5 +1,7 @@
 #include "trady/hal/executor_log.hpp"
 
+#include "trady/automata/trace_io.hpp"
+
 #include <cerrno>
 #include <cstring>
 
@@ -19,7 +21,7 @@ bool ExecutorLog::open(const std::string& directory, std::string& error) noexcep
     close();
     return false;
   }
-  std::fputs("time_s,from,to,label,actions\n", events_);
+  std::fprintf(events_, "%s\n", events_csv_header().c_str());
   std::fputs("time_s,phase,location,state_age_s,cycle_s,jitter_s", cycles_);
   for (int i = 1; i <= 8; ++i) std::fprintf(cycles_, ",thrust%d", i);
   std::fputs(",magnet_target,pegs_target\n", cycles_);
@@ -27,10 +29,13 @@ bool ExecutorLog::open(const std::string& directory, std::string& error) noexcep
   return true;
 }
 
-void ExecutorLog::event(double time_s, const std::string& from, const std::string& to, const std::string& label,
-                        const std::string& actions) noexcept {
+void ExecutorLog::event(const HybridAutomaton& automaton, const EventRecord& event) noexcept {
   if (!events_) return;
-  std::fprintf(events_, "%.10g,%s,%s,%s,%s\n", time_s, from.c_str(), to.c_str(), label.c_str(), actions.c_str());
+  try {
+    std::fprintf(events_, "%s\n", events_csv_row(automaton, event).c_str());
+  } catch (...) {
+    std::fputs("# an event could not be written (out of memory)\n", events_);
+  }
   flush();
 }
 

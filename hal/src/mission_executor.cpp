@@ -365,11 +365,7 @@ void MissionExecutor::update_servo_latch() {
 void MissionExecutor::handle_fired(ExecutorReport& report) {
   for (; handled_events_ < record_.events.size(); ++handled_events_) {
     const EventRecord& e = record_.events[handled_events_];
-    std::string actions;
-    for (const std::string& a : e.actions) actions += (actions.empty() ? "" : " ") + a;
-    if (log_) {
-      log_->event(e.time_s, automaton_->location(e.from).name, automaton_->location(e.to).name, e.label, actions);
-    }
+    if (log_) log_->event(*automaton_, e);
     for (const std::string& a : e.actions) {
       const auto binding = config_.actions.find(a);
       if (binding == config_.actions.end()) continue;  // arming checked every declared action

@@ -17,7 +17,7 @@ endif()
 
 function(read_events file out_var)
   file(READ ${file} content)
-  string(REPLACE ";" " " content "${content}")  # actions are ';'-separated in simulate's file
+  string(REPLACE ";" " " content "${content}")  # actions and states are ';'-separated
   string(REPLACE "\n" ";" lines "${content}")
   list(REMOVE_AT lines 0)  # the header
   list(REMOVE_ITEM lines "")
@@ -38,8 +38,8 @@ foreach(i RANGE ${last})
   string(REPLACE "," ";" d "${d}")
   list(GET s 0 s_time)
   list(GET d 0 d_time)
-  list(SUBLIST s 1 3 s_jump)
-  list(SUBLIST d 1 3 d_jump)
+  list(SUBLIST s 2 3 s_jump)  # from, to, label (after time_s, iteration)
+  list(SUBLIST d 2 3 d_jump)
   if(NOT "${s_jump}" STREQUAL "${d_jump}")
     message(FATAL_ERROR "jump ${i}: simulate ${s_jump} at ${s_time} s, deploy ${d_jump} at ${d_time} s")
   endif()

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/robot/mission.hpp"
 #include "trady/robot/mission_report.hpp"
 
@@ -23,12 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 void require(bool condition, const std::string& message) {
   if (!condition) throw std::invalid_argument(message);
-}
-
-std::string number(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
 }
 
 // splitmix64's output function (Steele, Lea & Flood 2014; the seeding generator of xoshiro).
@@ -58,15 +53,15 @@ class SplitMix64 {
 };
 
 void check_range(const UniformRange& r, const std::string& name) {
-  require(std::isfinite(r.lo) && std::isfinite(r.hi),
-          "campaign ranges: " + name + " must be finite (got [" + number(r.lo) + ", " + number(r.hi) + "])");
-  require(r.lo >= 0.0 && r.lo <= r.hi,
-          "campaign ranges: " + name + " must satisfy 0 ≤ lo ≤ hi (got [" + number(r.lo) + ", " + number(r.hi) + "])");
+  require(std::isfinite(r.lo) && std::isfinite(r.hi), "campaign ranges: " + name + " must be finite (got [" +
+                                                          format_number(r.lo) + ", " + format_number(r.hi) + "])");
+  require(r.lo >= 0.0 && r.lo <= r.hi, "campaign ranges: " + name + " must satisfy 0 ≤ lo ≤ hi (got [" +
+                                           format_number(r.lo) + ", " + format_number(r.hi) + "])");
 }
 
 void check_half_width(double w, const std::string& name) {
   require(std::isfinite(w) && w >= 0.0,
-          "campaign ranges: " + name + " must be a finite half-width ≥ 0 (got " + number(w) + ")");
+          "campaign ranges: " + name + " must be a finite half-width ≥ 0 (got " + format_number(w) + ")");
 }
 
 // Whether base ± the model-error half-widths stays within MissionConfig's ranges, with a message
@@ -76,16 +71,16 @@ void check_model_error_reach(const MissionConfig& base, const CampaignRanges& r)
                                   std::pair<const char*, const UnitConfig*>{"male", &base.male}}) {
     const std::string key = std::string("units.") + unit + ".";
     require(cfg->mass_scale - r.mass_scale_half_width > 0.0,
-            "campaign ranges: " + key + "mass_scale = " + number(cfg->mass_scale) + " − " +
-                number(r.mass_scale_half_width) + " can reach 0; reduce mass_scale_half_width");
+            "campaign ranges: " + key + "mass_scale = " + format_number(cfg->mass_scale) + " − " +
+                format_number(r.mass_scale_half_width) + " can reach 0; reduce mass_scale_half_width");
     require(cfg->inertia_scale - r.inertia_scale_half_width > 0.0,
-            "campaign ranges: " + key + "inertia_scale = " + number(cfg->inertia_scale) + " − " +
-                number(r.inertia_scale_half_width) + " can reach 0; reduce inertia_scale_half_width");
+            "campaign ranges: " + key + "inertia_scale = " + format_number(cfg->inertia_scale) + " − " +
+                format_number(r.inertia_scale_half_width) + " can reach 0; reduce inertia_scale_half_width");
     for (int i = 0; i < 4; ++i) {
       const double e = cfg->efficiency[i];
       require(e - r.efficiency_half_width > 0.0 && e + r.efficiency_half_width <= 2.0,
-              "campaign ranges: " + key + "efficiency[" + std::to_string(i) + "] = " + number(e) + " ± " +
-                  number(r.efficiency_half_width) + " leaves (0, 2]; reduce efficiency_half_width");
+              "campaign ranges: " + key + "efficiency[" + std::to_string(i) + "] = " + format_number(e) + " ± " +
+                  format_number(r.efficiency_half_width) + " leaves (0, 2]; reduce efficiency_half_width");
     }
   }
 }
@@ -95,7 +90,7 @@ void check_options(const MissionConfig& base, const CampaignOptions& options) {
   require(options.jobs >= 0,
           "campaign: jobs must be ≥ 0 (0 = one per hardware thread; got " + std::to_string(options.jobs) + ")");
   require(std::isfinite(options.output_period_s) && options.output_period_s > 0.0,
-          "campaign: output_period_s must be > 0 (got " + number(options.output_period_s) + ")");
+          "campaign: output_period_s must be > 0 (got " + format_number(options.output_period_s) + ")");
   options.ranges.validate();
   try {
     base.validate();

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/scenarios/scenario.hpp"
 
 namespace trady {
@@ -27,12 +28,6 @@ std::string fixed(double value, int digits) {
   return buffer;
 }
 
-std::string general(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  return buffer;
-}
-
 std::string percent(double rate) { return fixed(100.0 * rate, 1) + " %"; }
 
 std::string interval_text(const BinomialInterval& i) {
@@ -41,7 +36,7 @@ std::string interval_text(const BinomialInterval& i) {
 
 std::string fraction(long k, long n) { return std::to_string(k) + "/" + std::to_string(n); }
 
-std::string range_text(const UniformRange& r) { return "[" + general(r.lo) + ", " + general(r.hi) + "]"; }
+std::string range_text(const UniformRange& r) { return "[" + format_number(r.lo) + ", " + format_number(r.hi) + "]"; }
 
 // --- report ------------------------------------------------------------------------------------
 
@@ -152,14 +147,7 @@ void write_atomically(const fs::path& path, const std::string& text) {
   }
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + '"';
-}
-
-std::string optional_cell(const std::optional<double>& v) { return v ? general(*v) : std::string(); }
+std::string optional_cell(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
 
 // --- markdown ----------------------------------------------------------------------------------
 
@@ -338,13 +326,13 @@ std::string report_markdown(const CampaignReport& r, const std::string& command_
 
   o << "| drawn parameter | range |\n|---|---|\n";
   const Eigen::Vector3d& w = r.ranges.male_offset_half_width_m;
-  o << "| male start offset [m] | ±(" << general(w.x()) << ", " << general(w.y()) << ", " << general(w.z())
-    << ") around the scenario's |\n";
+  o << "| male start offset [m] | ±(" << format_number(w.x()) << ", " << format_number(w.y()) << ", "
+    << format_number(w.z()) << ") around the scenario's |\n";
   o << "| gust σ scale | " << range_text(r.ranges.gust_sigma_scale) << " × the scenario's σ |\n";
   o << "| sensor-noise scale | " << range_text(r.ranges.noise_scale) << " × the scenario's |\n";
-  o << "| mass_scale (each unit) | scenario's ± " << general(r.ranges.mass_scale_half_width) << " |\n";
-  o << "| inertia_scale (each unit) | scenario's ± " << general(r.ranges.inertia_scale_half_width) << " |\n";
-  o << "| rotor efficiency (each rotor) | scenario's ± " << general(r.ranges.efficiency_half_width) << " |\n";
+  o << "| mass_scale (each unit) | scenario's ± " << format_number(r.ranges.mass_scale_half_width) << " |\n";
+  o << "| inertia_scale (each unit) | scenario's ± " << format_number(r.ranges.inertia_scale_half_width) << " |\n";
+  o << "| rotor efficiency (each rotor) | scenario's ± " << format_number(r.ranges.efficiency_half_width) << " |\n";
   o << "| downwash gain scale | " << range_text(r.ranges.interaction_gain_scale) << " × the scenario's |\n\n";
 
   o << "## Success rates\n\n";
@@ -400,7 +388,7 @@ std::string report_markdown(const CampaignReport& r, const std::string& command_
 
   o << "## Altitude excursion after the switches\n\n"
        "Largest |z − z_target| of the mean altitude within 5 s after each controller switch (trace sampled every "
-    << general(r.output_period_s) << " s).\n\n";
+    << format_number(r.output_period_s) << " s).\n\n";
   o << "| switch | runs | min [m] | median [m] | p90 [m] | max [m] | mean [m] | paper |\n"
        "|---|---|---|---|---|---|---|---|\n";
   o << "| unit → assembled | " << r.docking_switch_excursion_m.count << " | "
@@ -518,16 +506,16 @@ std::string runs_csv(const CampaignResult& result) {
       << csv_cell(r.abort_from) << ',' << csv_cell(r.last_location) << ',' << csv_cell(r.status) << ','
       << (r.assembled ? 1 : 0) << ',' << (r.disassembled ? 1 : 0) << ',' << optional_cell(r.docking_duration_s) << ','
       << r.alignment_retries << ',' << r.docking_retries << ',' << optional_cell(r.docking_switch_excursion_m) << ','
-      << optional_cell(r.undocking_switch_excursion_m) << ',' << general(r.simulated_s) << ','
-      << general(r.wall_time_s);
-    for (int k = 0; k < 3; ++k) o << ',' << general(p.male_offset_m[k]);
+      << optional_cell(r.undocking_switch_excursion_m) << ',' << format_number(r.simulated_s) << ','
+      << format_number(r.wall_time_s);
+    for (int k = 0; k < 3; ++k) o << ',' << format_number(p.male_offset_m[k]);
     for (double v : {p.gust_sigma_scale, p.noise_scale, p.female_mass_scale, p.male_mass_scale, p.female_inertia_scale,
                      p.male_inertia_scale}) {
-      o << ',' << general(v);
+      o << ',' << format_number(v);
     }
-    for (int i = 0; i < 4; ++i) o << ',' << general(p.female_efficiency[i]);
-    for (int i = 0; i < 4; ++i) o << ',' << general(p.male_efficiency[i]);
-    o << ',' << general(p.interaction_gain_scale) << '\n';
+    for (int i = 0; i < 4; ++i) o << ',' << format_number(p.female_efficiency[i]);
+    for (int i = 0; i < 4; ++i) o << ',' << format_number(p.male_efficiency[i]);
+    o << ',' << format_number(p.interaction_gain_scale) << '\n';
   }
   return o.str();
 }
@@ -538,14 +526,14 @@ std::string rates_by_parameter_csv(const RatesByParameter& rates) {
        "clopper_pearson_upper\n";
   for (const RateBin& b : rates.bins) {
     const RateEstimate& e = b.assembly;
-    o << general(b.lo) << ',' << general(b.hi) << ',' << general(0.5 * (b.lo + b.hi)) << ',' << e.trials << ','
-      << e.successes;
+    o << format_number(b.lo) << ',' << format_number(b.hi) << ',' << format_number(0.5 * (b.lo + b.hi)) << ','
+      << e.trials << ',' << e.successes;
     if (e.trials == 0) {
       o << ",nan,nan,nan,nan,nan\n";
       continue;
     }
     for (double v : {e.rate(), e.wilson.lower, e.wilson.upper, e.clopper_pearson.lower, e.clopper_pearson.upper}) {
-      o << ',' << general(v);
+      o << ',' << format_number(v);
     }
     o << '\n';
   }

@@ -4,20 +4,15 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include "trady/automata/text_format.hpp"
 
 namespace trady {
 namespace {
 
 constexpr char kNone[] = "-";  // an absent optional or an empty string
 
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 std::string text(const std::string& s) { return s.empty() ? kNone : s; }
-std::string optional(const std::optional<double>& v) { return v ? number(*v) : kNone; }
+std::string optional(const std::optional<double>& v) { return v ? format_number(*v) : kNone; }
 
 class Fields {
  public:
@@ -72,14 +67,14 @@ std::string encode_records(const std::vector<RunRecord>& records) {
   for (const RunRecord& r : records) {
     const DrawnParameters& p = r.parameters;
     std::vector<std::string> f = {std::to_string(r.index), std::to_string(r.seed)};
-    for (int k = 0; k < 3; ++k) f.push_back(number(p.male_offset_m[k]));
+    for (int k = 0; k < 3; ++k) f.push_back(format_number(p.male_offset_m[k]));
     for (double v : {p.gust_sigma_scale, p.noise_scale, p.female_mass_scale, p.male_mass_scale, p.female_inertia_scale,
                      p.male_inertia_scale}) {
-      f.push_back(number(v));
+      f.push_back(format_number(v));
     }
-    for (int k = 0; k < 4; ++k) f.push_back(number(p.female_efficiency[k]));
-    for (int k = 0; k < 4; ++k) f.push_back(number(p.male_efficiency[k]));
-    f.push_back(number(p.interaction_gain_scale));
+    for (int k = 0; k < 4; ++k) f.push_back(format_number(p.female_efficiency[k]));
+    for (int k = 0; k < 4; ++k) f.push_back(format_number(p.male_efficiency[k]));
+    f.push_back(format_number(p.interaction_gain_scale));
     for (const std::string* s : {&r.outcome, &r.abort_cause, &r.abort_from, &r.last_location, &r.status}) {
       f.push_back(text(*s));
     }
@@ -90,8 +85,8 @@ std::string encode_records(const std::vector<RunRecord>& records) {
     f.push_back(std::to_string(r.docking_retries));
     f.push_back(optional(r.docking_switch_excursion_m));
     f.push_back(optional(r.undocking_switch_excursion_m));
-    f.push_back(number(r.simulated_s));
-    f.push_back(number(r.wall_time_s));
+    f.push_back(format_number(r.simulated_s));
+    f.push_back(format_number(r.wall_time_s));
     for (std::size_t k = 0; k < f.size(); ++k) out += (k ? "\t" : "") + f[k];
     out += '\n';
   }

@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <string>
 
+#include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/trace.hpp"
+
 namespace trady::hal {
 
 struct CycleLogLine {
@@ -34,8 +37,8 @@ class ExecutorLog {
   bool open(const std::string& directory, std::string& error) noexcept;
   [[nodiscard]] bool is_open() const noexcept { return events_ != nullptr; }
 
-  void event(double time_s, const std::string& from, const std::string& to, const std::string& label,
-             const std::string& actions) noexcept;
+  /// One jump, as a row of the one events.csv schema (trady/automata/trace_io.hpp).
+  void event(const HybridAutomaton& automaton, const EventRecord& event) noexcept;
   void cycle(const CycleLogLine& line) noexcept;
   /// A line of safety.log, prefixed with the mission time (or the executor clock before flight).
   void safety(double time_s, const std::string& message) noexcept;
