@@ -427,5 +427,67 @@ TEST(Simulator, TickWithinRoundingOfTheEndTimeIsReachedWithoutASolverFailure) {
   EXPECT_EQ(r.final_time_s, 20.0);
 }
 
+// Entering an invariant's boundary with the flow pointing out is a violation at that instant, in
+// both guard semantics (closed form: ẋ = −x from 1 crosses 1/e at t = 1).
+TEST(Simulator, EnteringAnInvariantBoundaryWithTheFlowOutStopsAtThatInstant) {
+  const double boundary = std::exp(-1.0);
+  AutomatonBuilder b("decay");
+  b.location("decaying").states({"x"}).flow([](double, ConstStateRef x, StateRef xdot) { xdot[0] = -x[0]; });
+  // Held above 1/e, but still decaying: the flow leaves the invariant from its boundary at once.
+  b.location("held")
+      .states({"x"})
+      .flow([](double, ConstStateRef x, StateRef xdot) { xdot[0] = -x[0]; })
+      .invariant(Predicate::component_at_least("x ≥ 1/e", 0, boundary));
+  b.edge("decaying", "held").on("reach").when(Predicate::component_at_most("x ≤ 1/e", 0, boundary));
+  b.initial("decaying", StateVector::Constant(1, 1.0));
+  const HybridAutomaton h = b.build();
+  SimulationOptions o = short_run(3.0);
+  o.relative_tolerance = 1e-10;
+  o.absolute_tolerance = 1e-12;
+  const SimulationResult r = Simulator(h, o).run();
+  ASSERT_EQ(r.status, RunStatus::kInvariantViolation) << r.message;
+  EXPECT_NE(r.message.find("is left from the boundary of its invariant"), std::string::npos) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_NEAR(r.events[0].time_s, 1.0, 1e-8);
+  EXPECT_NEAR(r.final_time_s, 1.0, 1e-8);  // stopped there, not at the end time
+  EXPECT_EQ(h.location(r.final_location).name, "held");
+
+  // Sampled at 0.1 s: the guard is seen at t = 1.1 (x < 1/e), the location entered outside.
+  o.guard_semantics = GuardSemantics::kSampled;
+  o.sample_period_s = 0.1;
+  const SimulationResult s = Simulator(h, o).run();
+  ASSERT_EQ(s.status, RunStatus::kInvariantViolation) << s.message;
+  EXPECT_NEAR(s.final_time_s, 1.1, 1e-12);
+}
+
+TEST(Simulator, StartingOnAnInvariantBoundaryWithTheFlowOutStopsAtTheStart) {
+  // ẋ = −x from x = 1 with the invariant x ≥ 1: on the boundary, leaving, no edge.
+  AutomatonBuilder b("start");
+  b.location("a")
+      .states({"x"})
+      .flow([](double, ConstStateRef x, StateRef xdot) { xdot[0] = -x[0]; })
+      .invariant(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  b.initial("a", StateVector::Constant(1, 1.0));
+  const HybridAutomaton h = b.build();
+  for (GuardSemantics semantics : {GuardSemantics::kContinuous, GuardSemantics::kSampled}) {
+    SimulationOptions o = short_run(1.0);
+    o.guard_semantics = semantics;
+    const SimulationResult r = Simulator(h, o).run();
+    EXPECT_EQ(r.status, RunStatus::kInvariantViolation) << r.message;
+    EXPECT_EQ(r.final_time_s, 0.0);
+    EXPECT_DOUBLE_EQ(r.final_state[0], 1.0);
+  }
+  // The same start with the flow pointing in (ẋ = +x) runs to the end.
+  AutomatonBuilder in("start_in");
+  in.location("a")
+      .states({"x"})
+      .flow([](double, ConstStateRef x, StateRef xdot) { xdot[0] = x[0]; })
+      .invariant(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  in.initial("a", StateVector::Constant(1, 1.0));
+  const SimulationResult ok = Simulator(in.build(), short_run(1.0)).run();
+  EXPECT_EQ(ok.status, RunStatus::kCompleted) << ok.message;
+  EXPECT_NEAR(ok.final_state[0], std::exp(1.0), 1e-5);
+}
+
 }  // namespace
 }  // namespace trady
