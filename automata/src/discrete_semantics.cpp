@@ -92,10 +92,12 @@ bool TickGrid::same_instant(double a, double b) noexcept {
   return std::abs(a - b) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
-DueAtInstant TickGrid::take() noexcept {
-  DueAtInstant due;
+void TickGrid::take(DueAtInstant& due) {
+  due.sample = false;
+  due.inputs.clear();
+  due.time_events.clear();
   due.time_s = next_;
-  if (!std::isfinite(next_)) return due;
+  if (!std::isfinite(next_)) return;
   for (Clock& c : clocks_) {
     if (!same_instant(c.tick_s, next_)) continue;
     if (c.sample) {
@@ -109,6 +111,11 @@ DueAtInstant TickGrid::take() noexcept {
     due.inputs.push_back(&(*inputs_)[next_input_++]);
   }
   update_next();
+}
+
+DueAtInstant TickGrid::take() {
+  DueAtInstant due;
+  take(due);
   return due;
 }
 
@@ -155,9 +162,10 @@ DiscreteStepper::DiscreteStepper(const HybridAutomaton& automaton, const Simulat
     : automaton_(automaton), options_(options), record_(record), record_jump_samples_(record_jump_samples) {}
 
 // Runs a rule, turning whatever a flow, guard, reset or action throws into a model error at that
-// instant (`what` names the step).
+// instant (`kind` and `name` name the step; they become text only then).
 template <typename Rule>
-StepOutcome DiscreteStepper::guarded(ExecutionContext& context, const std::string& what, Rule rule) noexcept {
+StepOutcome DiscreteStepper::guarded(ExecutionContext& context, std::string_view kind, Rule rule,
+                                     std::string_view name) noexcept {
   std::string why;
   try {
     return rule(context);
@@ -169,7 +177,8 @@ StepOutcome DiscreteStepper::guarded(ExecutionContext& context, const std::strin
   try {
     return StepOutcome{false, RunStop{RunStatus::kModelError,
                                       "model error in location '" + automaton_.location(context.location).name +
-                                          "' at t = " + format_time(context.time_s) + " (" + what + "): " + why}};
+                                          "' at t = " + format_time(context.time_s) + " (" + std::string(kind) +
+                                          (name.empty() ? "" : " '" + std::string(name) + "'") + "): " + why}};
   } catch (...) {
     return StepOutcome{false, RunStop{}};  // out of memory for the message
   }
@@ -234,18 +243,23 @@ StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtI
                                          std::mt19937_64* random) noexcept {
   if (due.inputs.empty() && due.time_events.empty()) return {};
   const std::size_t before = record_.events.size();
-  // Runs one input's or time event's action on the context; it may not change the dimension.
-  auto act = [&](const std::string& what, const auto& action) {
-    return guarded(context, what, [&](ExecutionContext& c) {
-      Tick tick{c.time_s, c.location, c.state, c.discrete, random ? *random : c.random, c.abstract_state};
-      action(tick);
-      StepOutcome out;
-      if (c.state.size() != automaton_.location(c.location).dimension) {
-        out.stop =
-            RunStop{RunStatus::kModelError, what + " changed the state dimension at t = " + format_time(c.time_s)};
-      }
-      return out;
-    });
+  // Runs one input's or time event's action on the context; it may not change the dimension. The
+  // names become text only when something went wrong (this runs at every tick).
+  auto act = [&](std::string_view kind, const std::string& name, const auto& action) {
+    return guarded(
+        context, kind,
+        [&](ExecutionContext& c) {
+          Tick tick{c.time_s, c.location, c.state, c.discrete, random ? *random : c.random, c.abstract_state};
+          action(tick);
+          StepOutcome out;
+          if (c.state.size() != automaton_.location(c.location).dimension) {
+            out.stop =
+                RunStop{RunStatus::kModelError, std::string(kind) + " '" + name +
+                                                    "' changed the state dimension at t = " + format_time(c.time_s)};
+          }
+          return out;
+        },
+        name);
   };
   const AutomatonInterface& declared = automaton_.declarations();
   for (const InputEvent* input : due.inputs) {
@@ -256,13 +270,13 @@ StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtI
                                                      " is not declared by the automaton"}};
     }
     const InputSpec& spec = declared.inputs[static_cast<std::size_t>(k)];
-    StepOutcome out = act("input '" + input->input + "'", [&](Tick& tick) { spec.apply(tick, input->arguments); });
+    StepOutcome out = act("input", input->input, [&](Tick& tick) { spec.apply(tick, input->arguments); });
     if (!out.ok()) return out;
     ++record_.statistics.inputs;
   }
   for (std::size_t i : due.time_events) {
     const TimeEvent& event = automaton_.time_events()[i];
-    StepOutcome out = act("time event '" + event.name + "'", [&](Tick& tick) { event.action(tick); });
+    StepOutcome out = act("time event", event.name, [&](Tick& tick) { event.action(tick); });
     if (!out.ok()) return out;
     ++record_.statistics.time_events;
   }
@@ -327,6 +341,7 @@ bool DiscreteStepper::leaves_from_boundary(const ExecutionContext& context) cons
   // function that starts at zero is not watched until it moves away), and never less than the
   // guard tolerance. Pointing out: the conjunct falls faster than rounding can explain.
   const Location& loc = automaton_.location(context.location);
+  if (loc.invariant.is_trivial()) return false;
   const double band =
       std::max(options_.guard_tolerance,
                options_.guard_semantics == GuardSemantics::kContinuous ? options_.root_hysteresis : 0.0);

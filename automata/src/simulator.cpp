@@ -262,8 +262,8 @@ class Run {
   // The grid instant at the context's time: guard sample, time events, settling. Returns whether a
   // jump happened.
   bool process_instant() {
-    const DueAtInstant due = grid_->take();
-    return apply(stepper_.instant(c_, due));
+    grid_->take(due_);
+    return apply(stepper_.instant(c_, due_));
   }
 
   void restart_solver(bool shift_near_zero_roots) {
@@ -317,6 +317,7 @@ class Run {
   DiscreteStepper stepper_;  // writes events, warnings and counters into result_
   std::vector<RootLayout> layouts_;
   std::optional<TickGrid> grid_;
+  DueAtInstant due_;       // reused at every instant
   double end_time_ = 0.0;  // options_.end_time_s, or earlier once a terminal location is entered
 
   detail::SundialsContext sundials_;  // declared before the integrator: outlives it

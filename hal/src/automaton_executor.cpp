@@ -142,13 +142,14 @@ void AutomatonExecutor::execute(AutomatonExecutorReport& report, ExecutionContex
   std::string error;
   record.trace.push_back(TraceSample{c.time_s, c.location, SampleKind::kInitial, c.state, c.discrete});
   report.outcome = AutomatonExecutorOutcome::kEndTime;
+  DueAtInstant due;  // reused at every instant
   for (;;) {
     if (stop_.load()) {
       report.outcome = AutomatonExecutorOutcome::kStopped;
       report.message = "stop requested in " + automaton_.location(c.location).name;
       break;
     }
-    const DueAtInstant due = grid.take();
+    grid.take(due);
     c.time_s = due.time_s;
     if (!world_.measure(c, error)) {
       report.outcome = AutomatonExecutorOutcome::kWorldFailure;

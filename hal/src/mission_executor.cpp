@@ -522,8 +522,9 @@ ExecutorReport MissionExecutor::run() noexcept {
     long terminal_cycles = -1;
     bool descend_after = false;
     long k = 0;
+    DueAtInstant due;  // reused at every cycle
     for (;; ++k) {
-      const DueAtInstant due = grid.take();
+      grid.take(due);
       now_mission_s_ = due.time_s;
       const double scheduled = t0 + now_mission_s_;
       const double wake = clock_.now_s();

@@ -30,6 +30,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -92,7 +93,9 @@ class TickGrid {
   /// The next instant (+∞ when the grid is empty).
   [[nodiscard]] double next() const noexcept { return next_; }
   /// What is due at next(); advances past it.
-  DueAtInstant take() noexcept;
+  DueAtInstant take();
+  /// The same into `due`, reusing its storage (no allocation once warm: the simulator's hot path).
+  void take(DueAtInstant& due);
 
   /// Whether a and b are one instant (within rounding of each other).
   [[nodiscard]] static bool same_instant(double a, double b) noexcept;
@@ -165,7 +168,7 @@ class DiscreteStepper {
 
  private:
   template <typename Rule>
-  StepOutcome guarded(ExecutionContext& context, const std::string& what, Rule rule) noexcept;
+  StepOutcome guarded(ExecutionContext& context, std::string_view kind, Rule rule, std::string_view name = {}) noexcept;
   StepOutcome settled(ExecutionContext& context, bool entered, std::size_t before);
   template <typename Eligible, typename Crossed>
   std::optional<EdgeId> pick(const ExecutionContext& context, Eligible eligible, Crossed crossed);
