@@ -489,5 +489,28 @@ TEST(Simulator, StartingOnAnInvariantBoundaryWithTheFlowOutStopsAtTheStart) {
   EXPECT_NEAR(ok.final_state[0], std::exp(1.0), 1e-5);
 }
 
+TEST(Simulator, TwoGuardsCrossingWithinRoundingInDifferentReturnsEarnAWarning) {
+  // GIVEN ẋ = 1 and two guards 5e-13 s apart in consecutive locations (root hysteresis off, so the
+  // second is not shifted onto zero at the first jump and is located in a solver return of its own)
+  AutomatonBuilder b("rounding");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.location("b").states({"x"}).flow(unit_speed);
+  b.location("c").states({"x"}).flow(unit_speed);
+  b.edge("a", "b").on("first").when(Predicate::component_at_least("x ≥ 0.5", 0, 0.5));
+  b.edge("b", "c").on("second").when(Predicate::component_at_least("x ≥ 0.5 + 5e-13", 0, 0.5 + 5e-13));
+  b.initial("a", zero(1));
+  SimulationOptions o = short_run(1.0);
+  o.root_hysteresis = 0.0;
+  o.relative_tolerance = 1e-12;
+  o.absolute_tolerance = 1e-14;
+  const SimulationResult r = Simulator(b.build(), o).run();
+  ASSERT_EQ(r.events.size(), 2u) << r.message;
+  // THEN the run says that rounding, not the model, ordered them
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].kind, "rounding_tie");
+  EXPECT_NE(r.warnings[0].message.find("first (a → b)"), std::string::npos) << r.warnings[0].message;
+  EXPECT_NE(r.warnings[0].message.find("second (b → c)"), std::string::npos) << r.warnings[0].message;
+}
+
 }  // namespace
 }  // namespace trady

@@ -22,7 +22,7 @@
 //    inputs of the run's timeline, and time-event ticks phase + k·period; instants within rounding
 //    of each other are one instant, at which the guard sample comes first, then the inputs in
 //    timeline order, then the time events in declaration order, then settling.
-// Nothing here throws once constructed: every rule returns a StepOutcome.
+// The stepper's rules never throw: each returns a StepOutcome.
 
 #include <cstddef>
 #include <map>
