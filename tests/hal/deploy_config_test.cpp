@@ -27,7 +27,7 @@ TEST(DeployConfig, DefaultsAreTheMakersHardware) {
   const DeployConfig d = DeployConfig::defaults();
   EXPECT_EQ(d.backend, HalBackend::kSim);
   EXPECT_DOUBLE_EQ(d.executor.watchdog_timeout_s, 0.1);
-  EXPECT_EQ(d.executor.servos.magnet_lock_raw, 5600);  // FACTS.md: female lock 5600 / unlock 11000
+  EXPECT_EQ(d.executor.servos.magnet_lock_raw, 5600);  // female lock 5600 / unlock 11000
   EXPECT_EQ(d.executor.servos.magnet_unlock_raw, 11000);
   EXPECT_EQ(d.executor.servos.pegs_lock_raw, 8800);  // male lock 8800 / unlock 7000
   EXPECT_EQ(d.executor.servos.pegs_unlock_raw, 7000);

@@ -24,7 +24,7 @@ using testing::seconds_since;
 
 constexpr int kMagnetId = 3;
 constexpr int kPegsId = 7;
-// Raw positions from the makers' robot (FACTS.md, "Docking servos").
+// Raw positions from the makers' robot.
 constexpr int kFemaleLock = 5600;
 constexpr int kFemaleUnlock = 11000;
 constexpr int kMaleLock = 8800;

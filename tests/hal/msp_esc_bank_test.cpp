@@ -28,7 +28,7 @@ using testing::seconds_since;
 
 using Pulses = std::vector<std::uint16_t>;
 
-/// The makers' 5-inch fit at 15 V (FACTS.md, "ESC output"), written out here as a second formula.
+/// The makers' 5-inch fit at 15 V (from their ESC output code), written out here as a second formula.
 double fit_thrust_n(double duty_percent, double voltage_v) {
   const double at_15v = 0.0009115 * duty_percent * duty_percent + 0.11319 * duty_percent - 9.3265;
   return at_15v * (voltage_v / 15.0) * (voltage_v / 15.0);

@@ -114,7 +114,7 @@ TEST_F(PortOnPty, HangUpIsReportedAsDisconnected) {
 }
 
 TEST_F(PortOnPty, NonStandardIcsRatesAndParityAreAccepted) {
-  // ICS 3.5: 8E1 at 625000 and 1250000 baud (FACTS.md); 625000 has no Bxxx constant.
+  // ICS 3.5: 8E1 at 625000 and 1250000 baud; 625000 has no Bxxx constant.
   for (const int baud : {625000, 1250000}) {
     SerialConfig ics = config;
     ics.baud = baud;

@@ -107,7 +107,7 @@ TEST(SysfsPwmEscBank, ThrustBecomesDutyCycleNanoseconds) {
   DeviceHandle<SysfsPwmEscBank> handle(std::make_unique<SysfsPwmEscBank>("escs", config_for(sysfs)));
   ASSERT_EQ(handle.configure(), HalStatus::kOk) << handle.get()->last_error();
   ASSERT_EQ(handle.activate(), HalStatus::kOk);
-  // 0.75 N ↔ 1200 µs and 10.4 N ↔ 1950 µs at 15 V (FACTS.md, "ESC output"); 80 % duty ↔ 1600 µs.
+  // 0.75 N ↔ 1200 µs and 10.4 N ↔ 1950 µs at 15 V (the makers' ESC output code); 80 % duty ↔ 1600 µs.
   const double at_80_percent = 0.0009115 * 80.0 * 80.0 + 0.11319 * 80.0 - 9.3265;
   const std::array<double, 4> thrust{0.75, 10.4, at_80_percent, 0.0};
   ASSERT_EQ(handle.write([&](EscBank& b) { return b.write_thrusts(thrust); }), HalStatus::kOk);

@@ -81,7 +81,7 @@ TEST(DShotThrottle, EndsAndClamping) {
 }
 
 TEST(DShotTiming, MatchesTheDocumentedTable) {
-  // FACTS.md: DShot150 6.67/5.00/2.50 µs, DShot300 3.33/2.50/1.25 µs, DShot600 1.67/1.25/0.625 µs
+  // DShot150 6.67/5.00/2.50 µs, DShot300 3.33/2.50/1.25 µs, DShot600 1.67/1.25/0.625 µs
   // (period/T1H/T0H, the period rounded to 0.01 µs).
   struct Row {
     int speed;

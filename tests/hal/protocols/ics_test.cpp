@@ -38,7 +38,7 @@ rc::Gen<int> servo_id() { return uniform_in(kIcsIdMin, kIcsIdMax + 1); }
 // ---------------------------------------------------------------- documented frames
 
 TEST(IcsPositionCommand, CentreOfServoZeroIsTheDocumentedBytes) {
-  // GIVEN the centre position 7500 = 0b0111010_1001100 for id 0 (FACTS.md: [0x80 + id, pos >> 7, pos & 0x7F])
+  // GIVEN the centre position 7500 = 0b0111010_1001100 for id 0 ([0x80 + id, pos >> 7, pos & 0x7F])
   const auto frame = ics_position_command(0, kIcsPositionCentre);
   ASSERT_TRUE(frame.has_value());
   EXPECT_EQ(bytes_of(*frame), (Bytes{0x80, 0x3A, 0x4C}));

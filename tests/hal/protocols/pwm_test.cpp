@@ -17,7 +17,7 @@ using test::uniform_in;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(PwmPulse, StandardAndOneShot125Ranges) {
-  // FACTS.md: standard PWM 1000–2000 µs, OneShot125 125–250 µs.
+  // standard PWM 1000–2000 µs, OneShot125 125–250 µs.
   EXPECT_DOUBLE_EQ(pwm_pulse_us(0.0, PwmProtocol::kStandard), 1000.0);
   EXPECT_DOUBLE_EQ(pwm_pulse_us(0.5, PwmProtocol::kStandard), 1500.0);
   EXPECT_DOUBLE_EQ(pwm_pulse_us(1.0, PwmProtocol::kStandard), 2000.0);
@@ -40,7 +40,7 @@ TEST(PwmPulse, InputsAreClamped) {
 }
 
 TEST(EscDuty, MakersConventionOfA2000UsPeriod) {
-  // FACTS.md "ESC output": duty 0.6 = 1200 µs, 0.975 = 1950 µs of a 2000 µs period.
+  // the makers' ESC output code: duty 0.6 = 1200 µs, 0.975 = 1950 µs of a 2000 µs period.
   EXPECT_DOUBLE_EQ(duty_percent_from_pulse_us(1200.0), 60.0);
   EXPECT_DOUBLE_EQ(duty_percent_from_pulse_us(1950.0), 97.5);
   EXPECT_DOUBLE_EQ(pulse_us_from_duty_percent(kEscDutyMinPercent), 1200.0);

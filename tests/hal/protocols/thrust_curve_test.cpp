@@ -1,4 +1,4 @@
-// Thrust curve with voltage compensation: FACTS.md's 5-inch fit, the inversion against a second
+// Thrust curve with voltage compensation: the makers' 5-inch fit, the inversion against a second
 // method (bisection), clamping, and validation messages.
 
 #include <gtest/gtest.h>
@@ -35,13 +35,13 @@ double uniform(double low, double high) {
 }
 
 TEST(ThrustCurve, FiveInchFitAt15VoltsGivesTheDocumentedThrusts) {
-  // FACTS.md "ESC output": 0.75 N at 1200 µs (60 %), 10.4 N at 1950 µs (97.5 %), at 15 V.
+  // the makers' ESC output code: 0.75 N at 1200 µs (60 %), 10.4 N at 1950 µs (97.5 %), at 15 V.
   const ThrustCurve curve;
   EXPECT_TRUE(validate_thrust_curve(curve).empty());
   // Closed form: 0.0009115·60² + 0.11319·60 − 9.3265 = 0.7463; at 97.5: 10.374471875.
   EXPECT_NEAR(thrust_n(curve, 60.0, 15.0), 0.7463, 1e-12);
   EXPECT_NEAR(thrust_n(curve, 97.5, 15.0), 10.374471875, 1e-12);
-  EXPECT_NEAR(thrust_n(curve, 60.0, 15.0), 0.75, 0.005);  // as rounded in FACTS.md
+  EXPECT_NEAR(thrust_n(curve, 60.0, 15.0), 0.75, 0.005);  // as rounded in the makers' figures
   EXPECT_NEAR(thrust_n(curve, 97.5, 15.0), 10.4, 0.05);
   EXPECT_NEAR(pulse_us_for_thrust(curve, 0.7463, 15.0), 1200.0, 1e-9);
   EXPECT_NEAR(pulse_us_for_thrust(curve, 10.374471875, 15.0), 1950.0, 1e-9);

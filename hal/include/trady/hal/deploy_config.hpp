@@ -1,7 +1,7 @@
 #pragma once
 // The deployment configuration (`trady deploy --config FILE`): which backend, the executor's safety
 // settings, and the devices' ports, ids, calibration and timeouts. YAML, every key optional (the
-// defaults are the makers' hardware where FACTS.md has it), every key checked like a scenario's:
+// defaults are the makers' hardware where the makers published it), every key checked like a scenario's:
 // "file:line:col: hal.servos.magnet_id: …".
 
 #include <filesystem>

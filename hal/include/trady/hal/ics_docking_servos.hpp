@@ -1,6 +1,6 @@
 #pragma once
 // The docking servos (female magnet switch, male pegs) as KONDO ICS 3.5 serial servos on one
-// half-duplex line (FACTS.md, "Protocols" and "Docking servos").
+// half-duplex line (the ICS 3.5 protocol manual and the makers' robot).
 //
 // command() sends the ICS position command [0x80 + id, (pos >> 7) & 0x7F, pos & 0x7F], reads the
 // echo of its own bytes (the line is one wire: the host hears what it sends) when `echo` is set, then

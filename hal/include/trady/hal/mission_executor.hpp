@@ -68,7 +68,7 @@ struct ExecutorConfig {
   double idle_spin_s = 1.0;         ///< motors at idle after arming, before the mission starts
   double idle_thrust_n = 0.3;       ///< idle spin per rotor [N] (≥ 0, < the mission's λ_max)
   /// Controlled descent: every rotor's thrust falls at this rate to idle, then disarm [N/s]. The
-  /// makers' flight stack drains 0.0025 N per 40 Hz loop (FACTS.md): 0.1 N/s.
+  /// makers' flight stack drains 0.0025 N per 40 Hz loop: 0.1 N/s.
   double descent_drain_n_per_s = 0.1;
   double servo_timeout_s = 1.0;  ///< a docking servo that has not reached its target by then is faulty
   ServoCalibration servos;

@@ -1,5 +1,5 @@
 #pragma once
-// An ESC bank behind a Betaflight-style flight controller, commanded over MSP (FACTS.md, "Protocols"
+// An ESC bank behind a Betaflight-style flight controller, commanded over MSP (the protocol's published description
 // and "ESC output").
 //
 // Thrust per rotor [N] → duty of the calibrated ThrustCurve with voltage compensation, (V_ref/V)² →

@@ -3,7 +3,7 @@
 // controllers). Reads wait with poll(2) and never block past their timeout; nothing throws.
 //
 // Line settings come from configuration: ICS 3.5 servos talk 8E1 at 115200, 625000 or 1250000 baud
-// (half duplex), MSP flight controllers 8N1 at 115200 (FACTS.md, "Protocols"). Rates that termios has
+// (half duplex), MSP flight controllers 8N1 at 115200 (the protocol's published description). Rates that termios has
 // no Bxxx constant for (625000) are set through Linux's termios2 / BOTHER ioctl; a rate the driver
 // cannot approach within 2 % is reported as kOutOfRange.
 

@@ -17,7 +17,7 @@ namespace trady::hal {
 
 /// Raw servo positions of the docking mechanism (hardware-specific: configuration).
 struct ServoCalibration {
-  int magnet_lock_raw = 5600;  ///< the makers' female lock / unlock (FACTS.md)
+  int magnet_lock_raw = 5600;  ///< the makers' female lock / unlock
   int magnet_unlock_raw = 11000;
   int pegs_lock_raw = 8800;  ///< the makers' male lock / unlock
   int pegs_unlock_raw = 7000;

@@ -3,9 +3,9 @@
 // (<root>/pwmchipC/export, <root>/pwmchipC/pwmN/{period,duty_cycle,enable}, in nanoseconds).
 //
 // Thrust per rotor [N] → duty of the calibrated ThrustCurve with voltage compensation (V_ref/V)² →
-// pulse [µs] (the curve's duty is a percentage of the makers' 2000 µs, FACTS.md "ESC output") →
+// pulse [µs] (the curve's duty is a percentage of the makers' 2000 µs, the makers' ESC output code) →
 // duty_cycle [ns] of a PWM period of `period_us` (default 2000 µs, the makers' 500 Hz; standard ESC
-// PWM runs at 50–490 Hz with 1000–2000 µs pulses, FACTS.md "Protocols"). The root is configuration,
+// PWM runs at 50–490 Hz with 1000–2000 µs pulses, the protocols' published descriptions). The root is configuration,
 // so tests run against a fake tree in a temporary directory.
 
 #include <string>

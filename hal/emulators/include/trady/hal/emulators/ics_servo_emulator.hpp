@@ -1,6 +1,6 @@
 #pragma once
 // KONDO ICS 3.5 servos on one emulated half-duplex line (a pseudo-terminal), speaking the real byte
-// protocol through trady::hal_protocols (FACTS.md, "Protocols").
+// protocol through trady::hal_protocols (the protocol's published description).
 //
 // With `echo` on, every byte the host sends is written back first, as the single wire of a real ICS
 // line loops the host's transmission into its receiver. A position command for one of the

@@ -1,6 +1,6 @@
 #pragma once
 // A Betaflight-style flight controller on a pseudo-terminal, answering MSP v1 and v2 requests through
-// trady::hal_protocols (FACTS.md, "Protocols"):
+// trady::hal_protocols (the protocol's published description):
 // - MSP_SET_MOTOR (214): stores the u16 motor values (1–8 of them, each 1000–2000 µs) and
 //   acknowledges with an empty frame of the same command and version, direction '>'; values out of
 //   range or more than 8 of them are refused with '!';

@@ -1,7 +1,7 @@
 #pragma once
 // DShot ESC frames: encoding, decoding and bit timing. Pure functions, no I/O, no exceptions.
 //
-// The frame (FACTS.md "Protocols"; the same layout is documented by the DShot libraries' READMEs, e.g.
+// The frame (the same layout is documented by the DShot libraries' READMEs, e.g.
 // derdoktor667/DShotRMT, and by the dshot-frame and dshot-codec crates on docs.rs): 16 bits sent MSB
 // first = 11-bit value, 1 telemetry-request bit, 4-bit CRC. With p the 12 bits value << 1 | telemetry,
 // CRC = (p ^ p >> 4 ^ p >> 8) & 0xF; bidirectional (inverted) DShot sends the complement of that CRC.

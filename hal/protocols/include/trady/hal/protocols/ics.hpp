@@ -5,7 +5,7 @@
 // Source: KONDO KAGAKU, "ICS3.5/3.6 Software Manual" (command reference). The manual itself was not in
 // the reference corpus; what follows is taken from its worked examples as transcribed in public test
 // vectors (p.13 command header, p.14 position of id 1 to 7500, p.19 speed 100 to id 10) and agrees with
-// an independent implementation and with FACTS.md ("Protocols"):
+// an independent implementation and with the protocol manual:
 // - the line is serial 8E1 at 115200 (also 625000, 1250000) baud, half duplex on one wire, so the host
 //   reads its own command back ("transmission command loop back") before the servo's reply;
 // - a command byte has bit 7 set and carries the command in bits 7..5 and the id (0–31) in bits 4..0:

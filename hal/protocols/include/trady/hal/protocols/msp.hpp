@@ -3,7 +3,7 @@
 // encoders, CRC-8/DVB-S2, a streaming parser that resynchronises after garbage, and the motor payloads.
 // No I/O, no exceptions.
 //
-// Frames (FACTS.md "Protocols"; Betaflight src/main/msp/msp_serial.c, mspSerialEncode and
+// Frames (Betaflight src/main/msp/msp_serial.c, mspSerialEncode and
 // mspSerialProcessReceivedData):
 // - v1: '$' 'M' dir size cmd payload checksum, checksum = XOR of size, cmd and the payload bytes;
 //   a payload of 255 bytes or more is sent as a "jumbo" frame: size byte 255, cmd, the real size as

@@ -3,9 +3,9 @@
 // pulse, the makers' duty-of-a-2000 µs-period convention, and Linux sysfs PWM nanoseconds.
 // Pure functions; every input is clamped, none throws.
 //
-// Facts (FACTS.md "Protocols" and "ESC output"): standard servo/ESC PWM is a 1000–2000 µs pulse
-// repeated at 50–490 Hz; OneShot125 is a 125–250 µs pulse. The robot's makers command their ESCs as a
-// duty fraction of a 2000 µs period, 0.6 (1200 µs) to 0.975 (1950 µs). Linux's sysfs PWM interface
+// Facts (the protocols' published descriptions and the makers' ESC output code): standard servo/ESC PWM is a 1000–2000
+// µs pulse repeated at 50–490 Hz; OneShot125 is a 125–250 µs pulse. The robot's makers command their ESCs as a duty
+// fraction of a 2000 µs period, 0.6 (1200 µs) to 0.975 (1950 µs). Linux's sysfs PWM interface
 // (/sys/class/pwm/pwmchipN/pwmM/period and duty_cycle) takes nanoseconds.
 
 namespace trady::hal {

@@ -2,7 +2,7 @@
 // The ESC's calibrated thrust curve with battery-voltage compensation: from a thrust to a duty and a
 // pulse, and back. Pure functions; inputs are clamped, nothing throws.
 //
-// Facts (FACTS.md "ESC output", the makers' public code): thrust [N] = a x² + b x + c with x the duty in
+// Facts (the makers' public ESC output code): thrust [N] = a x² + b x + c with x the duty in
 // percent of a 2000 µs period, fitted at a reference voltage V_ref; at battery voltage V the thrust scales
 // by (V/V_ref)², so the duty for thrust T at V is the fit inverted at T·(V_ref/V)². Their 5-inch fit at
 // 15 V: a = 0.0009115, b = 0.11319, c = −9.3265, giving 0.75 N at 1200 µs (60 %) and 10.4 N at
