@@ -33,22 +33,12 @@ std::pair<long, double> first_tick_at_or_after(double t, double phase, double pe
 
 TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s)
     : start_s_(start_time_s) {
-  if (options.guard_semantics == GuardSemantics::kSampled) {
-    add(Clock{0, true, start_time_s, options.sample_period_s, 0, 0.0}, start_time_s);
-  }
-  const auto& events = automaton.time_events();
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    add(Clock{i, false, events[i].phase_s, events[i].period_s, 0, 0.0}, start_time_s);
-  }
-  update_next();
+  init(automaton, options, nullptr);
 }
 
 TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& options, double start_time_s,
                    const std::vector<std::string>& events)
     : start_s_(start_time_s) {
-  if (options.guard_semantics == GuardSemantics::kSampled) {
-    add(Clock{0, true, start_time_s, options.sample_period_s, 0, 0.0}, start_time_s);
-  }
   const auto& all = automaton.time_events();
   for (const std::string& name : events) {
     if (std::none_of(all.begin(), all.end(), [&](const TimeEvent& e) { return e.name == name; })) {
@@ -58,15 +48,24 @@ TickGrid::TickGrid(const HybridAutomaton& automaton, const SimulationOptions& op
                                   "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
   }
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (std::find(events.begin(), events.end(), all[i].name) == events.end()) continue;
-    add(Clock{i, false, all[i].phase_s, all[i].period_s, 0, 0.0}, start_time_s);
+  init(automaton, options, &events);
+}
+
+void TickGrid::init(const HybridAutomaton& automaton, const SimulationOptions& options,
+                    const std::vector<std::string>* only) {
+  if (options.guard_semantics == GuardSemantics::kSampled) {
+    add(Clock{0, true, start_s_, options.sample_period_s, 0, 0.0});
+  }
+  const auto& events = automaton.time_events();
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (only && std::find(only->begin(), only->end(), events[i].name) == only->end()) continue;
+    add(Clock{i, false, events[i].phase_s, events[i].period_s, 0, 0.0});
   }
   update_next();
 }
 
-void TickGrid::add(Clock clock, double start_time_s) {
-  auto [k, tick] = first_tick_at_or_after(start_time_s, clock.phase_s, clock.period_s);
+void TickGrid::add(Clock clock) {
+  auto [k, tick] = first_tick_at_or_after(start_s_, clock.phase_s, clock.period_s);
   clock.index = k;
   clock.tick_s = tick;
   clocks_.push_back(clock);

@@ -369,32 +369,23 @@ void MissionExecutor::handle_fired(ExecutorReport& report) {
     for (const std::string& a : e.actions) {
       const auto binding = config_.actions.find(a);
       if (binding == config_.actions.end()) continue;  // arming checked every declared action
-      switch (binding->second) {
-        case ActionCommand::kMagnetLock:
-          command_servo(DockingServo::kMagnet, true, e.label, report);
-          break;
-        case ActionCommand::kMagnetUnlock:
-          command_servo(DockingServo::kMagnet, false, e.label, report);
-          break;
-        case ActionCommand::kPegsLock:
-          command_servo(DockingServo::kPegs, true, e.label, report);
-          break;
-        case ActionCommand::kPegsUnlock:
-          command_servo(DockingServo::kPegs, false, e.label, report);
-          break;
-        case ActionCommand::kLog:
-          safety(now_mission_s_, "action " + a + " (" + e.label + ")");
-          break;
+      const ActionCommand command = binding->second;
+      if (command == ActionCommand::kLog) {
+        safety(now_mission_s_, "action " + a + " (" + e.label + ")");
+        continue;
       }
+      const bool magnet = command == ActionCommand::kMagnetLock || command == ActionCommand::kMagnetUnlock;
+      const bool lock = command == ActionCommand::kMagnetLock || command == ActionCommand::kPegsLock;
+      command_servo(magnet ? DockingServo::kMagnet : DockingServo::kPegs, lock, e.label, report);
     }
   }
 }
 
 void MissionExecutor::advance_unmeasured(double dt) {
   const Location& loc = automaton_->location(onboard_.location);
-  StateVector xdot(onboard_.state.size());
-  loc.flow(onboard_.time_s, onboard_.state, onboard_.discrete, xdot);
-  onboard_.state += dt * xdot;
+  xdot_.resize(onboard_.state.size());  // allocates only when the dimension changes
+  loc.flow(onboard_.time_s, onboard_.state, onboard_.discrete, xdot_);
+  onboard_.state += dt * xdot_;
 }
 
 bool MissionExecutor::write_thrusts(const std::array<double, L::kRotors>& thrust, ExecutorReport& report) {

@@ -109,7 +109,9 @@ class TickGrid {
     long index = 0;
     double tick_s = 0.0;
   };
-  void add(Clock clock, double start_time_s);
+  /// The sample clock (when sampled) and the time events, all or only those named.
+  void init(const HybridAutomaton& automaton, const SimulationOptions& options, const std::vector<std::string>* only);
+  void add(Clock clock);
   void update_next() noexcept;
 
   std::vector<Clock> clocks_;  ///< the sample clock first, then time events in declaration order

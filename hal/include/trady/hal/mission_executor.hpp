@@ -199,6 +199,7 @@ class MissionExecutor {
   SimulationResult record_;      ///< events, warnings, counters, written by stepper_
   DiscreteStepper stepper_;
   std::size_t handled_events_ = 0;
+  StateVector xdot_;  ///< advance_unmeasured's flow buffer
   ExecutionContext onboard_;
   DeviceHandle<EscBank> escs_;
   DeviceHandle<DockingServos> servos_;
