@@ -10,6 +10,7 @@ trady_add_library(automata
     src/discrete_semantics.cpp
     src/names.cpp
     src/simulator.cpp
+    src/state_layout.cpp
     src/text_format.cpp
     src/trace.cpp
     src/trace_io.cpp

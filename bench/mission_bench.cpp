@@ -62,9 +62,9 @@ trady::HybridAutomaton instrumented(const trady::MissionConfig& config, const st
     for (const trady::Conjunct& c : p.conjuncts()) {
       q.require(
           c.name,
-          [g = c.function, a](double t, trady::ConstStateRef x) {
+          [g = c.function, a](double t, trady::ConstStateRef x, trady::ConstStateRef d) {
             Timer timer(a->roots);
-            return g(t, x);
+            return g(t, x, d);
           },
           c.direction);
     }

@@ -5,14 +5,20 @@
 namespace trady {
 
 LocationBuilder& LocationBuilder::states(std::vector<std::string> names) {
-  location_->dimension = static_cast<int>(names.size());
-  location_->state_names = std::move(names);
+  location_->layout = StateLayout::scalars(names);
+  location_->dimension = location_->layout.dimension();
+  return *this;
+}
+
+LocationBuilder& LocationBuilder::layout(StateLayout layout) {
+  location_->layout = std::move(layout);
+  location_->dimension = location_->layout.dimension();
   return *this;
 }
 
 LocationBuilder& LocationBuilder::dimension(int n) {
   location_->dimension = n;
-  location_->state_names.clear();
+  location_->layout = StateLayout{};
   return *this;
 }
 
@@ -107,7 +113,11 @@ AutomatonBuilder& AutomatonBuilder::initial(std::string location, StateVector x0
 }
 
 AutomatonBuilder& AutomatonBuilder::discrete(std::vector<std::string> names, StateVector initial_values) {
-  discrete_names_ = std::move(names);
+  return discrete(StateLayout::scalars(names), std::move(initial_values));
+}
+
+AutomatonBuilder& AutomatonBuilder::discrete(StateLayout layout, StateVector initial_values) {
+  discrete_layout_ = std::move(layout);
   initial_discrete_ = std::move(initial_values);
   return *this;
 }
@@ -173,7 +183,7 @@ AutomatonSpec AutomatonBuilder::spec() const {
   s.edges.assign(edges_.begin(), edges_.end());
   s.initial_location = initial_location_;
   s.initial_state = initial_state_;
-  s.discrete_names = discrete_names_;
+  s.discrete_layout = discrete_layout_;
   s.initial_discrete = initial_discrete_;
   s.time_events = time_events_;
   s.declarations = declarations_;

@@ -122,7 +122,8 @@ DueAtInstant TickGrid::take() {
 // Free helpers
 
 std::vector<EdgeId> highest_priority_enabled_edges(const HybridAutomaton& automaton, LocationId location, double t,
-                                                   ConstStateRef x, double guard_tolerance) {
+                                                   ConstStateRef x, ConstStateRef discrete,
+                                                   double guard_tolerance) {
   if (location >= automaton.location_count()) {
     throw std::out_of_range("highest_priority_enabled_edges: no location with id " + std::to_string(location) +
                             " (the automaton has " + std::to_string(automaton.location_count()) + ")");
@@ -138,19 +139,19 @@ std::vector<EdgeId> highest_priority_enabled_edges(const HybridAutomaton& automa
   for (EdgeId e : automaton.out_edges(location)) {
     const Edge& edge = automaton.edge(e);
     if (!enabled.empty() && edge.priority < automaton.edge(enabled.front()).priority) break;
-    if (edge.guard.holds(t, x, guard_tolerance)) enabled.push_back(e);
+    if (edge.guard.holds(t, x, discrete, guard_tolerance)) enabled.push_back(e);
   }
   return enabled;
 }
 
-double slope_along_flow(const Location& location, const ScalarFunction& g, double t, ConstStateRef x,
+double slope_along_flow(const Location& location, const GuardFunction& g, double t, ConstStateRef x,
                         ConstStateRef discrete) {
   StateVector xdot(x.size());
   location.flow(t, x, discrete, xdot);
   const double delta = 1e-8 * std::max(1.0, std::abs(t));
   const StateVector ahead = x + delta * xdot;
   const StateVector behind = x - delta * xdot;
-  return (g(t + delta, ahead) - g(t - delta, behind)) / (2.0 * delta);
+  return (g(t + delta, ahead, discrete) - g(t - delta, behind, discrete)) / (2.0 * delta);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -231,7 +232,7 @@ StepOutcome DiscreteStepper::sample(ExecutionContext& context) noexcept {
       out.jumped = true;
       out.stop = jump(c, *e);
       if (!out.stop) out.stop = settle(c, /*entered=*/true);
-    } else if (!automaton_.location(c.location).invariant.holds(c.time_s, c.state, options_.guard_tolerance)) {
+    } else if (!automaton_.location(c.location).invariant.holds(c.time_s, c.state, c.discrete, options_.guard_tolerance)) {
       out.stop = invariant_violation(c, "was found outside");
     }
     return out;
@@ -310,7 +311,7 @@ std::optional<EdgeId> DiscreteStepper::pick(const ExecutionContext& context, Eli
   auto enabled = [&](EdgeId e) {
     const auto& conjuncts = automaton_.edge(e).guard.conjuncts();
     for (std::size_t k = 0; k < conjuncts.size(); ++k) {
-      if (!crossed(e, k) && conjuncts[k].function(context.time_s, context.state) < -options_.guard_tolerance) {
+      if (!crossed(e, k) && conjuncts[k].function(context.time_s, context.state, context.discrete) < -options_.guard_tolerance) {
         return false;
       }
     }
@@ -346,7 +347,7 @@ bool DiscreteStepper::leaves_from_boundary(const ExecutionContext& context) cons
                options_.guard_semantics == GuardSemantics::kContinuous ? options_.root_hysteresis : 0.0);
   const double floor = 1e-6 * std::max(1.0, context.state.size() ? context.state.cwiseAbs().maxCoeff() : 0.0);
   for (const Conjunct& c : loc.invariant.conjuncts()) {
-    const double g = c.function(context.time_s, context.state);
+    const double g = c.function(context.time_s, context.state, context.discrete);
     if (std::abs(g) > band) continue;
     if (slope_along_flow(loc, c.function, context.time_s, context.state, context.discrete) < -floor) return true;
   }
@@ -361,7 +362,7 @@ std::optional<RunStop> DiscreteStepper::settle(ExecutionContext& context, bool e
         context, [&](EdgeId id) { return automaton_.edge(id).urgent; }, none_crossed);
     if (!e) {
       const Predicate& invariant = automaton_.location(context.location).invariant;
-      const bool outside = !invariant.holds(context.time_s, context.state, options_.guard_tolerance);
+      const bool outside = !invariant.holds(context.time_s, context.state, context.discrete, options_.guard_tolerance);
       const bool leaving = !outside && leaves_from_boundary(context);
       if (outside || leaving) {
         e = pick(context, any, none_crossed);
@@ -386,7 +387,7 @@ void DiscreteStepper::warn_guards_holding_on_entry(const ExecutionContext& conte
   for (EdgeId e : automaton_.out_edges(context.location)) {
     const Edge& edge = automaton_.edge(e);
     if (edge.urgent || edge.guard.is_trivial()) continue;
-    if (!(edge.guard.robustness(context.time_s, context.state) > band)) continue;
+    if (!(edge.guard.robustness(context.time_s, context.state, context.discrete) > band)) continue;
     warn("guard_holds_on_entry", std::to_string(e), context.time_s,
          "the guard of " + automaton_.describe_edge(e) + " already held when '" +
              automaton_.location(context.location).name + "' was entered at t = " + format_time(context.time_s) +
@@ -440,7 +441,7 @@ std::optional<RunStop> DiscreteStepper::jump(ExecutionContext& context, EdgeId e
   event.from = context.location;
   event.to = target;
   event.label = edge.label;
-  event.guard_robustness = edge.guard.robustness(t, context.state);
+  event.guard_robustness = edge.guard.robustness(t, context.state, context.discrete);
   event.iteration = static_cast<int>(instant_chain_.size());
   event.pre_state = context.state;
   event.post_state = post;

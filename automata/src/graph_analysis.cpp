@@ -211,7 +211,7 @@ std::string to_json(const HybridAutomaton& automaton, const GraphAnalysis& analy
         {"id", v},
         {"name", loc.name},
         {"dimension", loc.dimension},
-        {"states", loc.state_names},
+        {"states", loc.state_names()},
         {"invariant", loc.invariant.describe()},
         {"terminal", loc.terminal},
         {"entry_actions", loc.entry_actions},

@@ -13,9 +13,7 @@ HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
   HybridAutomaton h;
   h.name_ = spec.name;
   for (auto& loc : spec.locations) {
-    if (loc.state_names.empty()) {
-      for (int i = 0; i < loc.dimension; ++i) loc.state_names.push_back("x" + std::to_string(i));
-    }
+    if (loc.layout.empty()) loc.layout = StateLayout::unnamed(loc.dimension);
     boost::add_vertex(std::move(loc), h.graph_);
   }
   h.out_edges_.resize(boost::num_vertices(h.graph_));
@@ -35,7 +33,7 @@ HybridAutomaton HybridAutomaton::from_spec(AutomatonSpec spec) {
   }
   h.initial_location_ = h.location_id(*spec.initial_location);
   h.initial_state_ = std::move(spec.initial_state);
-  h.discrete_names_ = std::move(spec.discrete_names);
+  h.discrete_layout_ = std::move(spec.discrete_layout);
   h.initial_discrete_ = std::move(spec.initial_discrete);
   h.time_events_ = std::move(spec.time_events);
   h.declarations_ = std::move(spec.declarations);
@@ -52,7 +50,7 @@ AutomatonSpec HybridAutomaton::to_spec() const {
   }
   spec.initial_location = location(initial_location_).name;
   spec.initial_state = initial_state_;
-  spec.discrete_names = discrete_names_;
+  spec.discrete_layout = discrete_layout_;
   spec.initial_discrete = initial_discrete_;
   spec.time_events = time_events_;
   spec.declarations = declarations_;
@@ -66,7 +64,7 @@ HybridAutomaton::HybridAutomaton(const HybridAutomaton& other)
       out_edges_(other.out_edges_),
       initial_location_(other.initial_location_),
       initial_state_(other.initial_state_),
-      discrete_names_(other.discrete_names_),
+      discrete_layout_(other.discrete_layout_),
       initial_discrete_(other.initial_discrete_),
       time_events_(other.time_events_),
       declarations_(other.declarations_),
@@ -80,7 +78,7 @@ HybridAutomaton::HybridAutomaton(HybridAutomaton&& other) noexcept
       out_edges_(std::move(other.out_edges_)),
       initial_location_(other.initial_location_),
       initial_state_(std::move(other.initial_state_)),
-      discrete_names_(std::move(other.discrete_names_)),
+      discrete_layout_(std::move(other.discrete_layout_)),
       initial_discrete_(std::move(other.initial_discrete_)),
       time_events_(std::move(other.time_events_)),
       declarations_(std::move(other.declarations_)),
@@ -100,7 +98,7 @@ HybridAutomaton& HybridAutomaton::operator=(HybridAutomaton&& other) noexcept {
     out_edges_ = std::move(other.out_edges_);
     initial_location_ = other.initial_location_;
     initial_state_ = std::move(other.initial_state_);
-    discrete_names_ = std::move(other.discrete_names_);
+    discrete_layout_ = std::move(other.discrete_layout_);
     initial_discrete_ = std::move(other.initial_discrete_);
     time_events_ = std::move(other.time_events_);
     declarations_ = std::move(other.declarations_);

@@ -137,7 +137,7 @@ class Run {
     }
   }
 
-  const ScalarFunction& root_function(const RootEntry& entry) const {
+  const GuardFunction& root_function(const RootEntry& entry) const {
     const Predicate& p =
         entry.invariant ? automaton_.location(c_.location).invariant : automaton_.edge(entry.edge).guard;
     return p.conjuncts()[entry.conjunct].function;
@@ -290,7 +290,7 @@ class Run {
     offsets_.assign(layout.entries.size(), 0.0);
     if (shift_near_zero_roots) {
       for (std::size_t i = 0; i < layout.entries.size(); ++i) {
-        const double g = root_function(layout.entries[i])(c_.time_s, c_.state);
+        const double g = root_function(layout.entries[i])(c_.time_s, c_.state, c_.discrete);
         if (std::abs(g) <= options_.root_hysteresis) offsets_[i] = g;
       }
     }
@@ -298,7 +298,7 @@ class Run {
     auto rhs = [this, &flow](double t, ConstStateRef x, StateRef xdot) { flow(t, x, c_.discrete, xdot); };
     auto roots = [this, &layout](double t, ConstStateRef x, std::span<double> values) {
       for (std::size_t i = 0; i < layout.entries.size(); ++i)
-        values[i] = root_function(layout.entries[i])(t, x) - offsets_[i];
+        values[i] = root_function(layout.entries[i])(t, x, c_.discrete) - offsets_[i];
     };
     integrator_->restart(c_.time_s, c_.state, rhs, roots, layout.directions);
   }

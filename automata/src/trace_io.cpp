@@ -37,7 +37,7 @@ std::vector<std::string> state_columns(const HybridAutomaton& automaton) {
     std::string common;
     bool agree = true;
     for (LocationId v = 0; v < automaton.location_count(); ++v) {
-      const auto& loc_names = automaton.location(v).state_names;
+      const std::vector<std::string> loc_names = automaton.location(v).state_names();
       if (i >= loc_names.size()) continue;
       if (common.empty()) common = loc_names[i];
       agree = agree && loc_names[i] == common;

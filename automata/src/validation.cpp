@@ -22,8 +22,13 @@ std::string edge_culprit(const EdgeSpec& e) {
   return "edge '" + e.edge.label + "' (" + e.source + " → " + e.target + ")";
 }
 
-void check_predicate_arity(const Predicate& p, int dimension, const std::string& what, const std::string& culprit,
-                           std::vector<ValidationProblem>& out) {
+void check_predicate_arity(const Predicate& p, int dimension, int discrete_count, const std::string& what,
+                           const std::string& culprit, std::vector<ValidationProblem>& out) {
+  if (p.minimum_discrete() > discrete_count) {
+    out.push_back({culprit, what + " '" + p.describe() + "' reads discrete variable " +
+                                std::to_string(p.minimum_discrete() - 1) + " but the automaton declares " +
+                                std::to_string(discrete_count) + "; declare them with discrete(...)"});
+  }
   if (p.arity() && *p.arity() != dimension) {
     out.push_back({culprit, what + " '" + p.describe() + "' is written for states of dimension " +
                                 std::to_string(*p.arity()) + " but the location has dimension " +
@@ -102,6 +107,7 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     out.push_back({"automaton '" + spec.name + "'", "has no locations; declare one with location(name)"});
   }
 
+  const int discrete_count = static_cast<int>(spec.initial_discrete.size());
   std::map<std::string, const Location*> by_name;
   for (const auto& loc : spec.locations) {
     const std::string culprit = "location '" + loc.name + "'";
@@ -113,12 +119,12 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     if (loc.dimension <= 0) {
       out.push_back({culprit, "has state dimension " + std::to_string(loc.dimension) +
                                   "; declare its states with states({...}) or dimension(n ≥ 1)"});
-    } else if (!loc.state_names.empty() && static_cast<int>(loc.state_names.size()) != loc.dimension) {
-      out.push_back({culprit, "has " + std::to_string(loc.state_names.size()) + " state names for dimension " +
-                                  std::to_string(loc.dimension)});
+    } else if (!loc.layout.empty() && loc.layout.dimension() != loc.dimension) {
+      out.push_back({culprit, "has a state layout of " + std::to_string(loc.layout.dimension()) +
+                                  " components for dimension " + std::to_string(loc.dimension)});
     }
     if (!loc.flow) out.push_back({culprit, "has no flow; set one with flow(f)"});
-    if (loc.dimension > 0) check_predicate_arity(loc.invariant, loc.dimension, "invariant", culprit, out);
+    if (loc.dimension > 0) check_predicate_arity(loc.invariant, loc.dimension, discrete_count, "invariant", culprit, out);
   }
 
   auto lookup = [&](const std::string& name) -> const Location* {
@@ -150,7 +156,7 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     if (dst == nullptr)
       out.push_back({culprit, "target location '" + e.target + "' is unknown; known: " + known_names()});
     if (src == nullptr || dst == nullptr || src->dimension <= 0 || dst->dimension <= 0) continue;
-    check_predicate_arity(e.edge.guard, src->dimension, "guard", culprit, out);
+    check_predicate_arity(e.edge.guard, src->dimension, discrete_count, "guard", culprit, out);
     if (!e.edge.reset) {
       if (src->dimension != dst->dimension) {
         out.push_back({culprit, "has no reset but goes from dimension " + std::to_string(src->dimension) +
@@ -174,8 +180,8 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
     }
   }
 
-  if (spec.initial_discrete.size() != static_cast<Eigen::Index>(spec.discrete_names.size())) {
-    out.push_back({"discrete variables", std::to_string(spec.discrete_names.size()) + " names but " +
+  if (spec.initial_discrete.size() != spec.discrete_layout.dimension()) {
+    out.push_back({"discrete variables", std::to_string(spec.discrete_layout.dimension()) + " names but " +
                                              std::to_string(spec.initial_discrete.size()) + " initial values"});
   }
   for (const auto& te : spec.time_events) {

@@ -7,12 +7,6 @@
 
 namespace trady {
 
-Predicate Predicate::at_least_zero(std::string name, ScalarFunction g, CrossingDirection direction) {
-  Predicate p;
-  p.require(std::move(name), std::move(g), direction);
-  return p;
-}
-
 Predicate Predicate::component_at_least(std::string name, int index, double threshold) {
   if (index < 0) throw std::invalid_argument("component_at_least: index must be ≥ 0, got " + std::to_string(index));
   Predicate p =
@@ -29,10 +23,32 @@ Predicate Predicate::component_at_most(std::string name, int index, double thres
   return p;
 }
 
-Predicate& Predicate::require(std::string name, ScalarFunction g, CrossingDirection direction) {
-  if (!g) throw std::invalid_argument("Predicate::require: conjunct '" + name + "' has no function");
-  conjuncts_.push_back(Conjunct{std::move(name), std::move(g), direction});
+Predicate Predicate::discrete_at_least(std::string name, int index, double threshold) {
+  if (index < 0) throw std::invalid_argument("discrete_at_least: index must be ≥ 0, got " + std::to_string(index));
+  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) {
+    return d[index] - threshold;
+  });
+  p.minimum_discrete_ = index + 1;
+  return p;
+}
+
+Predicate Predicate::discrete_at_most(std::string name, int index, double threshold) {
+  if (index < 0) throw std::invalid_argument("discrete_at_most: index must be ≥ 0, got " + std::to_string(index));
+  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) {
+    return threshold - d[index];
+  });
+  p.minimum_discrete_ = index + 1;
+  return p;
+}
+
+Predicate& Predicate::add(Conjunct conjunct) {
+  reads_discrete_ = reads_discrete_ || conjunct.reads_discrete;
+  conjuncts_.push_back(std::move(conjunct));
   return *this;
+}
+
+void Predicate::reject_empty_function(const std::string& name) {
+  throw std::invalid_argument("Predicate::require: conjunct '" + name + "' has no function");
 }
 
 Predicate& Predicate::with_arity(int dimension) {
@@ -52,37 +68,58 @@ Predicate operator&&(const Predicate& lhs, const Predicate& rhs) {
   result.conjuncts_.insert(result.conjuncts_.end(), rhs.conjuncts_.begin(), rhs.conjuncts_.end());
   if (!result.arity_) result.arity_ = rhs.arity_;
   result.minimum_dimension_ = std::max(lhs.minimum_dimension_, rhs.minimum_dimension_);
+  result.minimum_discrete_ = std::max(lhs.minimum_discrete_, rhs.minimum_discrete_);
+  result.reads_discrete_ = lhs.reads_discrete_ || rhs.reads_discrete_;
   return result;
 }
 
-void Predicate::evaluate(double t, ConstStateRef x, std::span<double> values) const {
+void Predicate::evaluate(double t, ConstStateRef x, ConstStateRef discrete, std::span<double> values) const {
   assert(values.size() >= conjuncts_.size());
-  for (std::size_t k = 0; k < conjuncts_.size(); ++k) values[k] = conjuncts_[k].function(t, x);
+  for (std::size_t k = 0; k < conjuncts_.size(); ++k) values[k] = conjuncts_[k].function(t, x, discrete);
 }
 
-double Predicate::robustness(double t, ConstStateRef x) const {
+double Predicate::robustness(double t, ConstStateRef x, ConstStateRef discrete) const {
   double r = std::numeric_limits<double>::infinity();
-  for (const auto& c : conjuncts_) r = std::min(r, c.function(t, x));
+  for (const auto& c : conjuncts_) r = std::min(r, c.function(t, x, discrete));
   return r;
 }
 
-bool Predicate::holds(double t, ConstStateRef x, double tolerance) const {
+bool Predicate::holds(double t, ConstStateRef x, ConstStateRef discrete, double tolerance) const {
   return std::all_of(conjuncts_.begin(), conjuncts_.end(),
-                     [&](const Conjunct& c) { return c.function(t, x) >= -tolerance; });
+                     [&](const Conjunct& c) { return c.function(t, x, discrete) >= -tolerance; });
 }
 
-std::size_t Predicate::weakest_conjunct(double t, ConstStateRef x) const {
+std::size_t Predicate::weakest_conjunct(double t, ConstStateRef x, ConstStateRef discrete) const {
   assert(!conjuncts_.empty());
   std::size_t best = 0;
   double best_value = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < conjuncts_.size(); ++k) {
-    const double v = conjuncts_[k].function(t, x);
+    const double v = conjuncts_[k].function(t, x, discrete);
     if (v < best_value) {
       best_value = v;
       best = k;
     }
   }
   return best;
+}
+
+ConstStateRef Predicate::no_discrete() const {
+  if (reads_discrete_) {
+    throw std::logic_error("predicate '" + describe() +
+                           "' reads the discrete variables: evaluate it with robustness/holds(t, x, discrete)");
+  }
+  static const StateVector kEmpty;
+  return kEmpty;
+}
+
+double Predicate::robustness(double t, ConstStateRef x) const { return robustness(t, x, no_discrete()); }
+
+bool Predicate::holds(double t, ConstStateRef x, double tolerance) const {
+  return holds(t, x, no_discrete(), tolerance);
+}
+
+std::size_t Predicate::weakest_conjunct(double t, ConstStateRef x) const {
+  return weakest_conjunct(t, x, no_discrete());
 }
 
 std::string Predicate::describe() const {

@@ -82,7 +82,7 @@ AutomatonSpec plant_spec(const MissionConfig& config, const std::function<void(T
 
   spec.initial_location = plant_mode::kFree;
   spec.initial_state = mission.initial_state;
-  spec.discrete_names = mission.discrete_names;
+  spec.discrete_layout = mission.discrete_layout;
   spec.initial_discrete = mission.initial_discrete;
   spec.abstract_state_factory = mission.abstract_state_factory;
   spec.declarations.inputs = mission.declarations.inputs;  // the scenario's pushes act on the plant

@@ -56,7 +56,7 @@ TEST(Builder, OutEdgesAreSortedByPriorityThenDeclaration) {
   EXPECT_EQ(h.edge(out[0]).label, "high");
   EXPECT_EQ(h.edge(out[1]).label, "low");
   EXPECT_EQ(h.edge(out[2]).label, "also_low");
-  EXPECT_EQ(h.location(0).state_names, std::vector<std::string>{"x0"});
+  EXPECT_EQ(h.location(0).state_names(), std::vector<std::string>{"x0"});
 }
 
 TEST(Builder, UnknownLocationLookupListsTheKnownOnes) {

@@ -122,10 +122,10 @@ void deterministic_choice_case(const MissionUnderTest& m) {
   int shared_outcomes = 0;
   for (LocationId id = 0; id < h.location_count(); ++id) {
     const StateVector& x = h.location(id).dimension == MissionLayout::kSeparateSize ? separate : docked;
-    if (const auto conflict = highest_priority_conflict(h, id, c.time_s, x, DeterminismRule::kSameOutcome)) {
+    if (const auto conflict = highest_priority_conflict(h, id, c.time_s, x, h.initial_discrete(), DeterminismRule::kSameOutcome)) {
       RC_FAIL(*conflict);
     }
-    if (highest_priority_enabled_edges(h, id, c.time_s, x).size() > 1) ++shared_outcomes;
+    if (highest_priority_enabled_edges(h, id, c.time_s, x, h.initial_discrete()).size() > 1) ++shared_outcomes;
   }
   RC_CLASSIFY(shared_outcomes > 0, "several edges enabled, one outcome");
 }

@@ -38,8 +38,9 @@ std::string describe_edges(const HybridAutomaton& automaton, const std::vector<E
 }
 
 /// The state and discrete variables after firing `edge` at (t, x).
-std::pair<StateVector, StateVector> outcome(const HybridAutomaton& automaton, EdgeId edge, double t, ConstStateRef x) {
-  StateVector discrete = automaton.initial_discrete();
+std::pair<StateVector, StateVector> outcome(const HybridAutomaton& automaton, EdgeId edge, double t, ConstStateRef x,
+                                            ConstStateRef d) {
+  StateVector discrete = d;
   const Edge& e = automaton.edge(edge);
   StateVector post = e.reset ? e.reset(t, x, discrete) : StateVector(x);
   return {std::move(post), std::move(discrete)};
@@ -50,8 +51,8 @@ bool same(const StateVector& a, const StateVector& b) { return a.size() == b.siz
 }  // namespace
 
 std::optional<std::string> highest_priority_conflict(const HybridAutomaton& automaton, LocationId location, double t,
-                                                     ConstStateRef x, DeterminismRule rule) {
-  const std::vector<EdgeId> enabled = highest_priority_enabled_edges(automaton, location, t, x);
+                                                     ConstStateRef x, ConstStateRef discrete, DeterminismRule rule) {
+  const std::vector<EdgeId> enabled = highest_priority_enabled_edges(automaton, location, t, x, discrete);
   if (enabled.size() < 2) return std::nullopt;
   const std::string where = "in " + automaton.location(location).name + " at t = " + std::to_string(t) + " s, ";
   const std::string priority = std::to_string(automaton.edge(enabled.front()).priority);
@@ -60,15 +61,15 @@ std::optional<std::string> highest_priority_conflict(const HybridAutomaton& auto
            " are enabled: " + describe_edges(automaton, enabled);
   }
   const EdgeId first = enabled.front();
-  const auto [first_state, first_discrete] = outcome(automaton, first, t, x);
+  const auto [first_state, first_discrete] = outcome(automaton, first, t, x, discrete);
   for (std::size_t i = 1; i < enabled.size(); ++i) {
     const EdgeId other = enabled[i];
     if (automaton.target(other) != automaton.target(first)) {
       return where + "edges of priority " + priority +
              " to different locations are enabled: " + describe_edges(automaton, enabled);
     }
-    const auto [state, discrete] = outcome(automaton, other, t, x);
-    if (!same(state, first_state) || !same(discrete, first_discrete)) {
+    const auto [state, other_discrete] = outcome(automaton, other, t, x, discrete);
+    if (!same(state, first_state) || !same(other_discrete, first_discrete)) {
       return where + automaton.describe_edge(first) + " and " + automaton.describe_edge(other) + " (priority " +
              priority + ") are both enabled and go to the same location, but their resets give different " +
              (same(state, first_state) ? "discrete variables" : "states");

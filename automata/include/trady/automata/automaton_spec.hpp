@@ -29,7 +29,7 @@ struct AutomatonSpec {
   std::vector<EdgeSpec> edges;
   std::optional<std::string> initial_location;
   StateVector initial_state;
-  std::vector<std::string> discrete_names;
+  StateLayout discrete_layout;  ///< names of the discrete variables (dimension = initial_discrete.size())
   StateVector initial_discrete;
   std::vector<TimeEvent> time_events;
   /// Declared inputs, actions and parameters. Every action an edge or an entry action emits must

@@ -26,8 +26,11 @@ class AutomatonBuilder;
 /// Fluent setter for one location; obtained from AutomatonBuilder::location.
 class LocationBuilder {
  public:
-  /// Names the state components; sets the dimension to their count.
+  /// Names the state components (one scalar each); sets the dimension to their count.
+  /// @throws std::invalid_argument for a name StateLayout rejects.
   LocationBuilder& states(std::vector<std::string> names);
+  /// The state as named segments with units; sets the dimension to the layout's.
+  LocationBuilder& layout(StateLayout layout);
   /// Sets the dimension with default names x0, x1, …
   LocationBuilder& dimension(int n);
   LocationBuilder& flow(FlowFunction f);
@@ -87,7 +90,10 @@ class AutomatonBuilder {
   /// Declares an edge source → target (names are resolved by build()).
   EdgeBuilder edge(std::string source, std::string target);
   AutomatonBuilder& initial(std::string location, StateVector x0);
+  /// The discrete variables, one scalar per name, and their initial values.
   AutomatonBuilder& discrete(std::vector<std::string> names, StateVector initial_values);
+  /// The discrete variables as named segments, and their initial values.
+  AutomatonBuilder& discrete(StateLayout layout, StateVector initial_values);
   /// Declares an input event (see trady/automata/declarations.hpp).
   InputBuilder input(std::string name);
   /// Declares an action that edges and entry actions may emit (and a deployment must bind).
@@ -115,7 +121,7 @@ class AutomatonBuilder {
   std::deque<EdgeSpec> edges_;
   std::optional<std::string> initial_location_;
   StateVector initial_state_;
-  std::vector<std::string> discrete_names_;
+  StateLayout discrete_layout_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
   std::deque<InputSpec> inputs_;

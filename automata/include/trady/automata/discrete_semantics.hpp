@@ -126,12 +126,12 @@ class TickGrid {
 /// @throws std::invalid_argument when x does not have the location's dimension; std::out_of_range
 /// for an unknown location; whatever a guard throws.
 [[nodiscard]] std::vector<EdgeId> highest_priority_enabled_edges(
-    const HybridAutomaton& automaton, LocationId location, double t, ConstStateRef x,
+    const HybridAutomaton& automaton, LocationId location, double t, ConstStateRef x, ConstStateRef discrete,
     double guard_tolerance = SimulationOptions{}.guard_tolerance);
 
 /// The rate of change of g along the flow of the location at (t, x, d): a central difference
 /// (g(t + δ, x + δẋ) − g(t − δ, x − δẋ)) / 2δ with δ = 1e-8·max(1, |t|).
-[[nodiscard]] double slope_along_flow(const Location& location, const ScalarFunction& g, double t, ConstStateRef x,
+[[nodiscard]] double slope_along_flow(const Location& location, const GuardFunction& g, double t, ConstStateRef x,
                                       ConstStateRef discrete);
 
 /// The discrete semantics applied to one run's context, writing into one run record (events, warnings,

@@ -49,7 +49,9 @@ class HybridAutomaton {
 
   [[nodiscard]] LocationId initial_location() const { return initial_location_; }
   [[nodiscard]] const StateVector& initial_state() const { return initial_state_; }
-  [[nodiscard]] const std::vector<std::string>& discrete_names() const { return discrete_names_; }
+  /// The discrete variables' layout (their names, units, segments).
+  [[nodiscard]] const StateLayout& discrete_layout() const { return discrete_layout_; }
+  [[nodiscard]] std::vector<std::string> discrete_names() const { return discrete_layout_.component_names(); }
   [[nodiscard]] const StateVector& initial_discrete() const { return initial_discrete_; }
   [[nodiscard]] const std::vector<TimeEvent>& time_events() const { return time_events_; }
   /// The declared inputs, actions and parameters.
@@ -83,7 +85,7 @@ class HybridAutomaton {
   std::vector<std::vector<EdgeId>> out_edges_;
   LocationId initial_location_ = 0;
   StateVector initial_state_;
-  std::vector<std::string> discrete_names_;
+  StateLayout discrete_layout_;
   StateVector initial_discrete_;
   std::vector<TimeEvent> time_events_;
   AutomatonInterface declarations_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "trady/automata/state_layout.hpp"
 #include "trady/guards/predicate.hpp"
 #include "trady/guards/state.hpp"
 
@@ -22,12 +23,15 @@ using FlowFunction = std::function<void(double t, ConstStateRef x, ConstStateRef
 /// A named mode with its own continuous state dimension.
 struct Location {
   std::string name;
-  int dimension = 0;                     ///< n(ℓ) ≥ 1
-  std::vector<std::string> state_names;  ///< one per component (defaults x0, x1, …)
+  int dimension = 0;   ///< n(ℓ) ≥ 1
+  StateLayout layout;  ///< the named components (empty: x0, x1, … once the automaton is built)
   FlowFunction flow;
   Predicate invariant;                     ///< must hold while in the location (default: true)
   std::vector<std::string> entry_actions;  ///< discrete actions emitted on entry (HAL maps them)
   bool terminal = false;                   ///< a deliberate end: not reported as a deadlock
+
+  /// One name per component, in state order.
+  [[nodiscard]] std::vector<std::string> state_names() const { return layout.component_names(); }
 };
 
 }  // namespace trady

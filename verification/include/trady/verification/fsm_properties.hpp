@@ -32,14 +32,15 @@ enum class DeterminismRule {
   kSameOutcome,  ///< only edges with different targets, or resets that disagree at (t, x), conflict
 };
 
-/// A description of the conflict among the highest-priority enabled edges at (t, x) (their labels,
+/// A description of the conflict among the highest-priority enabled edges at (t, x, d) (their labels,
 /// targets and priority, and for kSameOutcome what differs), or nothing when the choice is
-/// deterministic under `rule`. kSameOutcome applies each reset to (t, x) with the automaton's
-/// initial discrete variables and compares the results exactly.
+/// deterministic under `rule`. kSameOutcome applies each reset to (t, x) with a copy of the
+/// discrete variables d and compares the results exactly.
 /// @throws as highest_priority_enabled_edges() (trady/automata/discrete_semantics.hpp); whatever a
 /// reset throws (kSameOutcome).
 [[nodiscard]] std::optional<std::string> highest_priority_conflict(const HybridAutomaton& automaton,
                                                                    LocationId location, double t, ConstStateRef x,
+                                                                   ConstStateRef discrete,
                                                                    DeterminismRule rule = DeterminismRule::kSingleEdge);
 
 /// A state of the mission's separate layout (dim MissionLayout::kSeparateSize) in which the FSM's
