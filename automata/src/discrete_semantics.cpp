@@ -122,8 +122,7 @@ DueAtInstant TickGrid::take() {
 // Free helpers
 
 std::vector<EdgeId> highest_priority_enabled_edges(const HybridAutomaton& automaton, LocationId location, double t,
-                                                   ConstStateRef x, ConstStateRef discrete,
-                                                   double guard_tolerance) {
+                                                   ConstStateRef x, ConstStateRef discrete, double guard_tolerance) {
   if (location >= automaton.location_count()) {
     throw std::out_of_range("highest_priority_enabled_edges: no location with id " + std::to_string(location) +
                             " (the automaton has " + std::to_string(automaton.location_count()) + ")");
@@ -232,7 +231,8 @@ StepOutcome DiscreteStepper::sample(ExecutionContext& context) noexcept {
       out.jumped = true;
       out.stop = jump(c, *e);
       if (!out.stop) out.stop = settle(c, /*entered=*/true);
-    } else if (!automaton_.location(c.location).invariant.holds(c.time_s, c.state, c.discrete, options_.guard_tolerance)) {
+    } else if (!automaton_.location(c.location)
+                    .invariant.holds(c.time_s, c.state, c.discrete, options_.guard_tolerance)) {
       out.stop = invariant_violation(c, "was found outside");
     }
     return out;
@@ -261,6 +261,26 @@ StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtI
         },
         name);
   };
+  // Continuous semantics: which non-urgent guards that read d are false before the actions (see
+  // the rule in the header); one of them made true by the actions fires like a crossing.
+  discrete_guards_false_.clear();
+  const LocationId location_before = context.location;
+  if (options_.guard_semantics == GuardSemantics::kContinuous) {
+    for (EdgeId e : automaton_.out_edges(context.location)) {
+      const Edge& edge = automaton_.edge(e);
+      if (edge.urgent || !edge.guard.reads_discrete()) continue;
+      StepOutcome probe = guarded(
+          context, "guard",
+          [&](ExecutionContext& c) {
+            if (!edge.guard.holds(c.time_s, c.state, c.discrete, options_.guard_tolerance)) {
+              discrete_guards_false_.push_back(e);
+            }
+            return StepOutcome{};
+          },
+          edge.label);
+      if (!probe.ok()) return probe;
+    }
+  }
   const AutomatonInterface& declared = automaton_.declarations();
   for (const InputEvent* input : due.inputs) {
     const int k = declared.input_index(input->input);
@@ -279,6 +299,24 @@ StepOutcome DiscreteStepper::time_events(ExecutionContext& context, const DueAtI
     StepOutcome out = act("time event", event.name, [&](Tick& tick) { event.action(tick); });
     if (!out.ok()) return out;
     ++record_.statistics.time_events;
+  }
+  if (!discrete_guards_false_.empty() && context.location == location_before) {
+    StepOutcome made_true = guarded(context, "after the time events", [&](ExecutionContext& c) {
+      const auto& candidates = discrete_guards_false_;
+      const auto chosen = pick(
+          c,
+          [&](EdgeId e) {
+            return automaton_.edge(e).urgent || std::find(candidates.begin(), candidates.end(), e) != candidates.end();
+          },
+          [](EdgeId, std::size_t) { return false; });
+      StepOutcome out;
+      if (!chosen) return out;
+      out.jumped = true;
+      out.stop = jump(c, *chosen);
+      if (!out.stop) out.stop = settle(c, /*entered=*/true);
+      return out;
+    });
+    if (made_true.jumped || !made_true.ok()) return made_true;
   }
   // An action may have made an urgent guard true, or left the invariant: settle now.
   return guarded(context, "after the time events",
@@ -311,7 +349,8 @@ std::optional<EdgeId> DiscreteStepper::pick(const ExecutionContext& context, Eli
   auto enabled = [&](EdgeId e) {
     const auto& conjuncts = automaton_.edge(e).guard.conjuncts();
     for (std::size_t k = 0; k < conjuncts.size(); ++k) {
-      if (!crossed(e, k) && conjuncts[k].function(context.time_s, context.state, context.discrete) < -options_.guard_tolerance) {
+      if (!crossed(e, k) &&
+          conjuncts[k].function(context.time_s, context.state, context.discrete) < -options_.guard_tolerance) {
         return false;
       }
     }

@@ -109,7 +109,8 @@ StateLayout& StateLayout::scalar(std::string name, std::string unit, std::string
 }
 
 StateLayout& StateLayout::nest(const std::string& prefix, const StateLayout& inner) {
-  for (const StateSegment& s : inner.segments_) segment(prefix + "." + s.name, s.size, s.unit, s.components, s.description);
+  for (const StateSegment& s : inner.segments_)
+    segment(prefix + "." + s.name, s.size, s.unit, s.components, s.description);
   return *this;
 }
 

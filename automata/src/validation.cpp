@@ -124,7 +124,8 @@ std::vector<ValidationProblem> validate(const AutomatonSpec& spec) {
                                   " components for dimension " + std::to_string(loc.dimension)});
     }
     if (!loc.flow) out.push_back({culprit, "has no flow; set one with flow(f)"});
-    if (loc.dimension > 0) check_predicate_arity(loc.invariant, loc.dimension, discrete_count, "invariant", culprit, out);
+    if (loc.dimension > 0)
+      check_predicate_arity(loc.invariant, loc.dimension, discrete_count, "invariant", culprit, out);
   }
 
   auto lookup = [&](const std::string& name) -> const Location* {

@@ -25,18 +25,16 @@ Predicate Predicate::component_at_most(std::string name, int index, double thres
 
 Predicate Predicate::discrete_at_least(std::string name, int index, double threshold) {
   if (index < 0) throw std::invalid_argument("discrete_at_least: index must be ≥ 0, got " + std::to_string(index));
-  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) {
-    return d[index] - threshold;
-  });
+  Predicate p = at_least_zero(
+      std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) { return d[index] - threshold; });
   p.minimum_discrete_ = index + 1;
   return p;
 }
 
 Predicate Predicate::discrete_at_most(std::string name, int index, double threshold) {
   if (index < 0) throw std::invalid_argument("discrete_at_most: index must be ≥ 0, got " + std::to_string(index));
-  Predicate p = at_least_zero(std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) {
-    return threshold - d[index];
-  });
+  Predicate p = at_least_zero(
+      std::move(name), [index, threshold](double, ConstStateRef, ConstStateRef d) { return threshold - d[index]; });
   p.minimum_discrete_ = index + 1;
   return p;
 }

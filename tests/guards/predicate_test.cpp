@@ -30,6 +30,28 @@ TEST(Predicate, RobustnessIsTheMinimumOverConjuncts) {
   EXPECT_EQ(p.minimum_dimension(), 2);
 }
 
+TEST(Predicate, ConjunctsReadTheDiscreteVariables) {
+  const StateVector d = (StateVector(2) << 0.0, 3.0).finished();
+  const Predicate p = Predicate::discrete_at_least("d1 ≥ 2", 1, 2.0) && Predicate::component_at_least("x0 ≥ 1", 0, 1.0);
+  EXPECT_TRUE(p.reads_discrete());
+  EXPECT_EQ(p.minimum_discrete(), 2);
+  EXPECT_DOUBLE_EQ(p.robustness(0.0, vec2(4.0, 0.0), d), 1.0);  // min(3 − 2, 4 − 1)
+  EXPECT_TRUE(p.holds(0.0, vec2(4.0, 0.0), d));
+  EXPECT_EQ(p.weakest_conjunct(0.0, vec2(4.0, 0.0), d), 0u);
+  const StateVector unset = StateVector::Zero(2);
+  EXPECT_FALSE(p.holds(0.0, vec2(4.0, 0.0), unset));
+  // Without d, a predicate that reads it cannot be evaluated: an error, not an out-of-range read.
+  EXPECT_THROW((void)p.robustness(0.0, vec2(4.0, 0.0)), std::logic_error);
+  EXPECT_THROW((void)p.holds(0.0, vec2(4.0, 0.0)), std::logic_error);
+  // A three-argument lambda reads d; a two-argument one does not.
+  Predicate q;
+  q.require("x0 ≤ d0", [](double, ConstStateRef x, ConstStateRef dd) { return dd[0] - x[0]; });
+  EXPECT_TRUE(q.reads_discrete());
+  EXPECT_DOUBLE_EQ(q.robustness(0.0, vec2(1.0, 0.0), (StateVector(1) << 2.5).finished()), 1.5);
+  EXPECT_FALSE(Predicate::component_at_least("x0 ≥ 1", 0, 1.0).reads_discrete());
+  EXPECT_THROW((void)Predicate::discrete_at_most("bad", -1, 0.0), std::invalid_argument);
+}
+
 TEST(Predicate, ToleranceWidensTheBoundary) {
   const Predicate p = Predicate::component_at_least("x0 ≥ 1", 0, 1.0);
   EXPECT_FALSE(p.holds(0.0, vec2(1.0 - 1e-10, 0.0)));

@@ -315,6 +315,35 @@ std::vector<Case> cases() {
                    {RunStatus::kCompleted, {{"react", 0.45}}, "b", {}, ""},
                    {RunStatus::kCompleted, {{"react", 0.45}}, "b", {}, ""},
                    {{0.2, "kick", {0.5}}, {0.45, "kick", {2.0}}}});
+  // A discrete variable d[0] set by an input: an urgent guard reading it fires at the input's
+  // instant in both semantics.
+  const auto armed = [](bool urgent) {
+    return [urgent] {
+      AutomatonBuilder b("armed");
+      b.location("a").states({"x"}).flow(unit_speed);
+      b.location("b").states({"x"}).flow(unit_speed);
+      b.discrete(StateLayout{}.scalar("armed", "1", "set by the arm input"), StateVector::Zero(1));
+      b.input("arm").apply([](Tick& tick, std::span<const double>) { tick.discrete[0] = 1.0; });
+      Predicate guard = Predicate::discrete_at_least("armed", 0, 0.5) && at_least(0.1);
+      b.edge("a", "b").on("fire").when(guard).urgent(urgent);
+      b.initial("a", zero(1));
+      return b.build();
+    };
+  };
+  table.push_back({"an urgent guard reading a discrete variable fires at the instant an input sets it",
+                   armed(true),
+                   1.0,
+                   {RunStatus::kCompleted, {{"fire", 0.45}}, "b", {}, ""},
+                   {RunStatus::kCompleted, {{"fire", 0.45}}, "b", {}, ""},
+                   {{0.45, "arm", {}}}});
+  // Non-urgent: continuous semantics sees the guard become true at the input's instant (as a
+  // crossing would make it); sampled semantics at the next sample.
+  table.push_back({"a non urgent guard made true by a discrete change fires then, or at the next sample",
+                   armed(false),
+                   1.0,
+                   {RunStatus::kCompleted, {{"fire", 0.45}}, "b", {}, ""},
+                   {RunStatus::kCompleted, {{"fire", 0.5}}, "b", {}, ""},
+                   {{0.45, "arm", {}}}});
   return table;
 }
 

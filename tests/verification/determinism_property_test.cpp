@@ -53,20 +53,25 @@ TEST(DeterminismProperty, SeveralHazardsToTheSameAbortAreOneOutcome) {
   const StateVector x = mission_state_from_relative_pose(m.config, m.models, standby_pose, 0.0, 0.2, 1.0, 1.0);
   const LocationId standby = m.automaton.location_id(loc::kStandby);
   // WHEN the highest-priority enabled edges are collected
-  const std::vector<EdgeId> enabled = highest_priority_enabled_edges(m.automaton, standby, 10.0, x, m.automaton.initial_discrete());
+  const std::vector<EdgeId> enabled =
+      highest_priority_enabled_edges(m.automaton, standby, 10.0, x, m.automaton.initial_discrete());
   // THEN the two floor hazards are enabled; the literal rule calls that a conflict, the outcome rule not
   ASSERT_EQ(enabled.size(), 2u);
   for (EdgeId e : enabled) {
     EXPECT_EQ(m.automaton.edge(e).label, "floor");
     EXPECT_EQ(m.automaton.location(m.automaton.target(e)).name, loc::kAbort);
   }
-  const auto literal = highest_priority_conflict(m.automaton, standby, 10.0, x, m.automaton.initial_discrete(), DeterminismRule::kSingleEdge);
+  const auto literal = highest_priority_conflict(m.automaton, standby, 10.0, x, m.automaton.initial_discrete(),
+                                                 DeterminismRule::kSingleEdge);
   ASSERT_TRUE(literal.has_value());
   EXPECT_NE(literal->find("2 edges of priority"), std::string::npos) << *literal;
-  EXPECT_FALSE(highest_priority_conflict(m.automaton, standby, 10.0, x, m.automaton.initial_discrete(), DeterminismRule::kSameOutcome).has_value());
+  EXPECT_FALSE(highest_priority_conflict(m.automaton, standby, 10.0, x, m.automaton.initial_discrete(),
+                                         DeterminismRule::kSameOutcome)
+                   .has_value());
   // and at the same pose in the air only "aligned" is enabled
   const StateVector flying = mission_state_from_relative_pose(m.config, m.models, standby_pose, 0.0, 1.0, 1.0, 1.0);
-  const std::vector<EdgeId> forward = highest_priority_enabled_edges(m.automaton, standby, 10.0, flying, m.automaton.initial_discrete());
+  const std::vector<EdgeId> forward =
+      highest_priority_enabled_edges(m.automaton, standby, 10.0, flying, m.automaton.initial_discrete());
   ASSERT_EQ(forward.size(), 1u);
   EXPECT_EQ(m.automaton.edge(forward.front()).label, "aligned");
 }

@@ -122,7 +122,8 @@ void deterministic_choice_case(const MissionUnderTest& m) {
   int shared_outcomes = 0;
   for (LocationId id = 0; id < h.location_count(); ++id) {
     const StateVector& x = h.location(id).dimension == MissionLayout::kSeparateSize ? separate : docked;
-    if (const auto conflict = highest_priority_conflict(h, id, c.time_s, x, h.initial_discrete(), DeterminismRule::kSameOutcome)) {
+    if (const auto conflict =
+            highest_priority_conflict(h, id, c.time_s, x, h.initial_discrete(), DeterminismRule::kSameOutcome)) {
       RC_FAIL(*conflict);
     }
     if (highest_priority_enabled_edges(h, id, c.time_s, x, h.initial_discrete()).size() > 1) ++shared_outcomes;

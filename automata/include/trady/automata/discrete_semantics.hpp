@@ -155,8 +155,11 @@ class DiscreteStepper {
   /// (urgent or not), then settling; no edge and the invariant false stops the run.
   StepOutcome sample(ExecutionContext& context) noexcept;
   /// The inputs `due` lists (timeline order), then its time events (declaration order), then
-  /// settling (an action may enable an urgent edge or leave the invariant). `random` is the stream
-  /// the actions draw from (nullptr: context.random).
+  /// settling (an action may enable an urgent edge or leave the invariant). In continuous semantics
+  /// a non-urgent edge whose guard reads the discrete variables and was made true by the actions
+  /// (false before them, true after, same location) fires too: its guard became true at this
+  /// instant, as a crossing would make it. `random` is the stream the actions draw from
+  /// (nullptr: context.random).
   StepOutcome time_events(ExecutionContext& context, const DueAtInstant& due,
                           std::mt19937_64* random = nullptr) noexcept;
   /// One instant of the grid: sample(), then time_events().
@@ -187,6 +190,7 @@ class DiscreteStepper {
   bool record_jump_samples_;
   std::map<std::pair<std::string, std::string>, std::size_t> warning_index_;  ///< (kind, key) → warnings[i]
   std::vector<EdgeId> instant_chain_;                                         ///< jumps at the current instant
+  std::vector<EdgeId> discrete_guards_false_;  ///< non-urgent edges reading d that were false before the actions
   double last_jump_time_ = -1.0;
   bool any_jump_ = false;
   std::vector<double> jump_times_;  ///< the most recent jumps, for Zeno detection (oldest first)

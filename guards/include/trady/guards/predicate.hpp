@@ -72,8 +72,9 @@ class Predicate {
       static_assert(std::is_invocable_r_v<double, G&, double, ConstStateRef>,
                     "a guard conjunct is a double g(double t, ConstStateRef x) or "
                     "a double g(double t, ConstStateRef x, ConstStateRef discrete)");
-      return add(Conjunct{std::move(name),
-                          GuardFunction([f = std::move(g)](double t, ConstStateRef x, ConstStateRef) { return f(t, x); }),
+      return add(Conjunct{std::move(name), GuardFunction([f = std::move(g)](double t, ConstStateRef x, ConstStateRef) {
+                            return f(t, x);
+                          }),
                           direction, false});
     }
   }
