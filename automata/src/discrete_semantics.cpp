@@ -484,6 +484,8 @@ std::optional<RunStop> DiscreteStepper::jump(ExecutionContext& context, EdgeId e
   event.iteration = static_cast<int>(instant_chain_.size());
   event.pre_state = context.state;
   event.post_state = post;
+  event.pre_discrete = context.discrete;
+  event.post_discrete = discrete;
   event.actions = edge.actions;
   event.actions.insert(event.actions.end(), to.entry_actions.begin(), to.entry_actions.end());
   record_.events.push_back(std::move(event));

@@ -10,10 +10,6 @@ namespace trady::hal {
 namespace {
 
 using L = MissionLayout;
-// The plant's use of the mission's input latches (both layouts, offsets from k…Inputs).
-constexpr int kLockLatch = static_cast<int>(MissionInput::kAssemble);
-constexpr int kReleaseLatch = static_cast<int>(MissionInput::kDisassemble);
-constexpr int kStuckLatch = static_cast<int>(MissionInput::kServoFault);
 
 const Location& find_location(const AutomatonSpec& spec, const std::string& name) {
   for (const Location& l : spec.locations) {
@@ -55,17 +51,19 @@ AutomatonSpec plant_spec(const MissionConfig& config, const std::function<void(T
   spec.locations = {plant_location(mission, loc::kSeparated, plant_mode::kFree),
                     plant_location(mission, loc::kDocking, plant_mode::kEngaging),
                     plant_location(mission, loc::kAssembled, plant_mode::kDocked)};
-  const int lock = L::kSeparateInputs + kLockLatch;
+  // The mechanism's edges read its commanded state, which the I/O tick sets from the devices.
+  const StateLayout discrete = mission_discrete_layout();
+  const int lock = discrete.component("magnet_engaged");
   auto edge = [&](const char* from, const char* to, Edge e) { spec.edges.push_back(EdgeSpec{from, to, std::move(e)}); };
   Edge engage;
   engage.label = "lock_commanded";
-  engage.guard = Predicate::component_at_least("lock commanded", lock, 0.5);
+  engage.guard = Predicate::discrete_at_least("lock commanded", lock, 0.5);
   engage.reset = restart_clock(L::kSeparateClock);
   engage.urgent = true;
   edge(plant_mode::kFree, plant_mode::kEngaging, engage);
   Edge disengage;
   disengage.label = "release_commanded";
-  disengage.guard = Predicate::component_at_most("lock not commanded", lock, 0.5);
+  disengage.guard = Predicate::discrete_at_most("lock not commanded", lock, 0.5);
   disengage.reset = restart_clock(L::kSeparateClock);
   disengage.urgent = true;
   edge(plant_mode::kEngaging, plant_mode::kFree, disengage);
@@ -74,8 +72,7 @@ AutomatonSpec plant_spec(const MissionConfig& config, const std::function<void(T
   captured.actions.clear();
   edge(plant_mode::kEngaging, plant_mode::kDocked, captured);
   Edge released = find_edge(mission, loc::kUndocking, "released");
-  released.guard =
-      released.guard && Predicate::component_at_least("release commanded", L::kDockedInputs + kReleaseLatch, 0.5);
+  released.guard = released.guard && Predicate::discrete_at_most("release commanded", lock, 0.5);
   released.urgent = true;
   released.actions.clear();
   edge(plant_mode::kDocked, plant_mode::kFree, released);
@@ -102,21 +99,26 @@ SimulatedPlant::SimulatedPlant(const MissionConfig& config)
     : config_(config), models_(MissionModels::from(config)), inputs_(std::make_shared<Commands>()) {
   const std::shared_ptr<Commands> inputs = inputs_;
   // The I/O tick at the control period, where the control tick was: the commands the devices hold
-  // become the held rotor commands and the latches the mechanism's edges read. A release restarts
-  // the docked clock (the mechanism takes its time to open).
-  auto io = [inputs](Tick& tick) {
-    const bool docked = tick.state.size() == L::kDockedSize;
-    const int latches = docked ? L::kDockedInputs : L::kSeparateInputs;
-    for (int i = 0; i < L::kRotors; ++i)
-      tick.discrete[L::kCommands + i] = inputs->thrust_n[static_cast<std::size_t>(i)];
-    const bool was_locked = tick.state[latches + kLockLatch] > 0.5;
-    tick.state[latches + kLockLatch] = inputs->lock_commanded ? 1.0 : 0.0;
-    tick.state[latches + kReleaseLatch] = inputs->lock_commanded ? 0.0 : 1.0;
-    tick.state[latches + kStuckLatch] = inputs->servo_stuck ? 1.0 : 0.0;
-    if (docked && was_locked && !inputs->lock_commanded) tick.state[L::kDockedClock] = 0.0;
-    const double magnet = inputs->lock_commanded ? 1.0 : 0.0;
-    tick.discrete[L::kMagnet] = magnet;
-    tick.discrete[L::kPegs] = magnet;
+  // become the held rotor commands, the mechanism's commanded state and the servo fault, which the
+  // mechanism's edges and flows read. A release restarts the docked clock (the mechanism takes its
+  // time to open).
+  const StateLayout discrete = mission_discrete_layout();
+  const SegmentView commands = discrete.view("rotor_command_n");
+  const int magnet = discrete.component("magnet_engaged");
+  const int pegs = discrete.component("pegs_engaged");
+  const int stuck = discrete.component("servo_fault");
+  const int docked_clock = mission_docked_layout().component("location_clock_s");
+  const int docked_size = mission_docked_layout().dimension();
+  auto io = [inputs, commands, magnet, pegs, stuck, docked_clock, docked_size](Tick& tick) {
+    const bool docked = tick.state.size() == docked_size;
+    for (int i = 0; i < commands.size; ++i) {
+      commands.of(tick.discrete)[i] = inputs->thrust_n[static_cast<std::size_t>(i)];
+    }
+    const bool was_locked = tick.discrete[magnet] > 0.5;
+    if (docked && was_locked && !inputs->lock_commanded) tick.state[docked_clock] = 0.0;
+    tick.discrete[magnet] = inputs->lock_commanded ? 1.0 : 0.0;
+    tick.discrete[pegs] = inputs->lock_commanded ? 1.0 : 0.0;
+    tick.discrete[stuck] = inputs->servo_stuck ? 1.0 : 0.0;
   };
   automaton_ = std::make_shared<const HybridAutomaton>(HybridAutomaton::from_spec(plant_spec(config_, io)));
   options_ = mission_simulation_options(config_);

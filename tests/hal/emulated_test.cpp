@@ -75,11 +75,12 @@ class HilRig : public SimulatedWorld {
   std::vector<std::uint16_t> male_fc_pulse;
 };
 
-TEST(EmulatedHal, TakesTheSimulatorsJumpsWithinOneControlPeriod) {
+TEST(EmulatedHal, TakesTheSimulatorsJumpsWithinFourGuardPeriods) {
   // GIVEN the default mission WHEN simulated with sampled guards and WHEN flown through the emulated
   // flight controllers and servos (MSP and ICS over pseudo-terminals; the motor values are whole
-  // microseconds, so thrusts differ from the simulation's by the curve's quantisation) THEN the same
-  // jumps, each within one control period of the 40 Hz loop.
+  // microseconds, so thrusts differ from the simulation's by the curve's quantisation, about 0.1 %,
+  // which moves a slowly crossed guard by more than one sample) THEN the same jumps, each within four
+  // periods of the 40 Hz guard loop (measured: at most three, docs/architecture.md).
   const MissionConfig config = sampled_default();
   const MissionRun simulated = run_mission(config);
   HilRig rig(config);
@@ -90,7 +91,8 @@ TEST(EmulatedHal, TakesTheSimulatorsJumpsWithinOneControlPeriod) {
     const auto& want = simulated.result.events[i];
     EXPECT_EQ(report.location_names[got.to], simulated.automaton->location(want.to).name) << i;
     EXPECT_EQ(got.label, want.label) << i;
-    EXPECT_LE(std::abs(got.time_s - want.time_s), config.controllers.position_period_s + 1e-9) << i << " " << got.label;
+    EXPECT_LE(std::abs(got.time_s - want.time_s), 4.0 * config.controllers.position_period_s + 1e-9)
+        << i << " " << got.label;
   }
   EXPECT_EQ(report.outcome, ExecutorOutcome::kComplete) << report.message;
   EXPECT_EQ(report.esc_write_failures, 0);

@@ -58,9 +58,10 @@ TEST(Mission, DefaultScenarioAssemblesHoldsAndDisassembles) {
   EXPECT_TRUE(s.switches[0].to_assembled);
   EXPECT_FALSE(s.switches[1].to_assembled);
   // The docking lock is engaged exactly between capture and the release command.
+  const int magnet = run.automaton->discrete_layout().component("magnet_engaged");
   for (const TraceSample& sample : run.result.trace) {
     const std::string& name = run.automaton->location(sample.location).name;
-    const bool locked = sample.discrete[MissionLayout::kMagnet] > 0.5;
+    const bool locked = sample.discrete[magnet] > 0.5;
     if (name == loc::kToAssembled || name == loc::kAssembled || name == loc::kToUnit) {
       EXPECT_TRUE(locked) << name << " at " << sample.time_s;
     }
@@ -79,8 +80,9 @@ TEST(Mission, EveryJumpHappenedWhereItsGuardHolds) {
   ASSERT_FALSE(run.result.events.empty());
   for (const EventRecord& e : run.result.events) {
     const Edge& edge = h.edge(e.edge);
-    EXPECT_TRUE(edge.guard.holds(e.time_s, e.pre_state, 1e-6))
-        << edge.label << " at " << e.time_s << ": robustness " << edge.guard.robustness(e.time_s, e.pre_state);
+    EXPECT_TRUE(edge.guard.holds(e.time_s, e.pre_state, e.pre_discrete, 1e-6))
+        << edge.label << " at " << e.time_s << ": robustness "
+        << edge.guard.robustness(e.time_s, e.pre_state, e.pre_discrete);
     EXPECT_EQ(e.post_state.size(), h.location(e.to).dimension);
     // The last output sample strictly before the jump, in the source location.
     const TraceSample* before = nullptr;
@@ -89,7 +91,7 @@ TEST(Mission, EveryJumpHappenedWhereItsGuardHolds) {
       if (s.kind == SampleKind::kOutput) before = &s;
     }
     if (before != nullptr && before->location == e.from && !edge.urgent) {
-      EXPECT_LT(edge.guard.robustness(before->time_s, before->state), 1e-6)
+      EXPECT_LT(edge.guard.robustness(before->time_s, before->state, before->discrete), 1e-6)
           << edge.label << " already held at " << before->time_s << " (jump at " << e.time_s << ")";
     }
   }
@@ -257,8 +259,8 @@ TEST(MissionInputs, OperatorAssembleStartsEarlyAndAbortEndsInAbort) {
   m.run_until(6.1);
   EXPECT_EQ(m.location(), loc::kAbort) << joined(m.labels());
   EXPECT_EQ(m.events().back().label, "operator_abort");
-  EXPECT_EQ(m.context().state[MissionLayout::kSeparateInputs + static_cast<int>(MissionInput::kAbort)], 0.0)
-      << "the latch is consumed by the jump";
+  EXPECT_EQ(m.context().discrete[mission_discrete_layout().component("request.abort")], 0.0)
+      << "the request is consumed by the jump";
 }
 
 TEST(MissionInputs, OperatorAbortWhileDockedKeepsThePairLocked) {
@@ -268,8 +270,8 @@ TEST(MissionInputs, OperatorAbortWhileDockedKeepsThePairLocked) {
   m.inputs().abort = true;
   m.run_until(20.0);
   EXPECT_EQ(m.location(), loc::kAbortDocked) << joined(m.labels());
-  EXPECT_GT(m.context().discrete[MissionLayout::kMagnet], 0.5);
-  EXPECT_GT(m.context().discrete[MissionLayout::kPegs], 0.5);
+  EXPECT_GT(m.context().discrete[mission_discrete_layout().component("magnet_engaged")], 0.5);
+  EXPECT_GT(m.context().discrete[mission_discrete_layout().component("pegs_engaged")], 0.5);
 }
 
 TEST(MissionInputs, ServoFaultInDockingEndsByTimeout) {

@@ -79,7 +79,7 @@ TEST(DeterminismProperty, SeveralHazardsToTheSameAbortAreOneOutcome) {
 TEST(DeterminismProperty, WrongStateDimensionIsRejected) {
   const MissionUnderTest& m = shipped();
   EXPECT_THROW((void)highest_priority_enabled_edges(m.automaton, m.automaton.location_id(loc::kAssembled), 0.0,
-                                                    StateVector::Zero(MissionLayout::kSeparateSize),
+                                                    StateVector::Zero(mission_separate_layout().dimension()),
                                                     m.automaton.initial_discrete()),
                std::invalid_argument);
 }

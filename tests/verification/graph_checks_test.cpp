@@ -148,7 +148,8 @@ TEST(GraphChecks, TerminalLocationWithAnOutgoingEdgeIsReported) {
   late.source = loc::kComplete;
   late.target = loc::kAbort;
   late.edge.label = "late_floor";
-  late.edge.guard = Predicate::component_at_most("female below floor", MissionLayout::kFemale + 2, 0.3);
+  late.edge.guard = Predicate::component_at_most("female below floor",
+                                                 mission_separate_layout().component("female.position_m.z"), 0.3);
   spec.edges.push_back(late);
   const HybridAutomaton variant = HybridAutomaton::from_spec(std::move(spec));
   // WHEN checked

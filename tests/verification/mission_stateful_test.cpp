@@ -41,12 +41,14 @@ TEST(MissionStateful, InvariantsHoldUnderRandomCommands) {
 // violation.
 HybridAutomaton lock_released_early(const MissionConfig& config) {
   AutomatonSpec spec = mission_spec(config);
+  const int magnet = spec.discrete_layout.component("magnet_engaged");
+  const int pegs = spec.discrete_layout.component("pegs_engaged");
   for (EdgeSpec& e : spec.edges) {
     if (e.edge.label != "captured") continue;
-    e.edge.reset = [reset = e.edge.reset](double t, ConstStateRef x, StateRef d) {
+    e.edge.reset = [reset = e.edge.reset, magnet, pegs](double t, ConstStateRef x, StateRef d) {
       StateVector y = reset ? reset(t, x, d) : StateVector(x);
-      d[MissionLayout::kMagnet] = 0.0;
-      d[MissionLayout::kPegs] = 0.0;
+      d[magnet] = 0.0;
+      d[pegs] = 0.0;
       return y;
     };
   }

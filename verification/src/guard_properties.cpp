@@ -83,7 +83,8 @@ std::vector<EdgeId> edges_labelled(const HybridAutomaton& h, const std::string& 
 }
 
 bool any_holds(const HybridAutomaton& h, const std::vector<EdgeId>& edges, ConstStateRef x) {
-  return std::any_of(edges.begin(), edges.end(), [&](EdgeId e) { return h.edge(e).guard.holds(0.0, x, 0.0); });
+  return std::any_of(edges.begin(), edges.end(),
+                     [&](EdgeId e) { return h.edge(e).guard.holds(0.0, x, h.initial_discrete(), 0.0); });
 }
 
 /// A random mission state whose guards see `pose`.

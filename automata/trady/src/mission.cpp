@@ -23,6 +23,8 @@ namespace trady {
 namespace {
 
 using L = MissionLayout;
+
+int request_index(MissionInput input) { return L::kRequests + static_cast<int>(input); }
 namespace loc = mission_location;
 
 // Priorities: hazards and timeouts first, then the paper's back-edges, then the forward edges.
@@ -168,7 +170,7 @@ void separate_flow(const MissionModel& m, MagnetState magnet, double t, ConstSta
   Eigen::Vector3d mech = docking_mechanism_force(m.mechanism, rel, rel_rate, false);
   if (magnet == MagnetState::kEngaging) {
     // The magnet's flux builds up while its servo turns it (magnet_time_s); a faulty servo does not turn.
-    const bool stuck = x[L::kSeparateInputs + static_cast<int>(MissionInput::kServoFault)] > 0.5;
+    const bool stuck = d[request_index(MissionInput::kServoFault)] > 0.5;
     const double engaged = stuck ? 0.0 : smoothstep(x[L::kSeparateClock] / m.config.mechanism.magnet_time_s);
     if (engaged > 0.0) mech += engaged * (docking_mechanism_force(m.mechanism, rel, rel_rate, true) - mech);
   }
@@ -184,7 +186,6 @@ void separate_flow(const MissionModel& m, MagnetState magnet, double t, ConstSta
                           xdot.segment<L::kRotors>(L::kSeparateThrusts));
   xdot[L::kSeparateClock] = 1.0;
   xdot[L::kSeparateAssemblyClock] = 1.0;
-  xdot.segment<kMissionInputCount>(L::kSeparateInputs).setZero();
 }
 
 // ẋ of the docked layout: one rigid pair with eight rotors.
@@ -203,7 +204,6 @@ void docked_flow(const MissionModel& m, double t, ConstStateRef x, ConstStateRef
                           xdot.segment<L::kRotors>(L::kDockedThrusts));
   xdot[L::kDockedClock] = 1.0;
   xdot[L::kDockedAssemblyClock] = 1.0;
-  xdot.segment<kMissionInputCount>(L::kDockedInputs).setZero();
 }
 
 // A body state with a usable attitude: the validator probes resets with the zero state, whose
@@ -216,9 +216,6 @@ RigidBodyStateVector usable(const Eigen::Ref<const Eigen::VectorXd>& body) {
 
 int clock_index(bool docked) { return docked ? L::kDockedClock : L::kSeparateClock; }
 int assembly_clock_index(bool docked) { return docked ? L::kDockedAssemblyClock : L::kSeparateAssemblyClock; }
-int input_index(bool docked, MissionInput input) {
-  return (docked ? L::kDockedInputs : L::kSeparateInputs) + static_cast<int>(input);
-}
 
 // --- the control tick ------------------------------------------------------------------------
 
@@ -321,7 +318,7 @@ void control_tick(const MissionModel& m, Tick& tick) {
   female_meas.segment<3>(RigidBodyState::kPosition) += c.female.position_bias_m;
   male_meas.segment<3>(RigidBodyState::kPosition) += c.male.position_bias_m;
   // Inputs: a sensor dropout holds the last measurements; operator commands and a servo fault
-  // become latches in the state, consumed by urgent edges after this tick.
+  // become requests in the discrete variables, consumed by urgent edges after this tick.
   MissionInputs& inputs = memory.inputs;
   // The declared inputs of the run's timeline (the scenario's `inputs`) have set their requests at
   // their own instants, before this tick; pushes are the disturbance tick's.
@@ -333,13 +330,13 @@ void control_tick(const MissionModel& m, Tick& tick) {
   memory.last_female_measurement = female_meas;
   memory.last_male_measurement = male_meas;
   auto latch = [&](MissionInput input, bool& request) {
-    if (request) tick.state[input_index(docked, input)] = 1.0;
+    if (request) tick.discrete[request_index(input)] = 1.0;
     request = false;
   };
   latch(MissionInput::kAssemble, inputs.assemble);
   latch(MissionInput::kDisassemble, inputs.disassemble);
   latch(MissionInput::kAbort, inputs.abort);
-  tick.state[input_index(docked, MissionInput::kServoFault)] = inputs.servo_fault ? 1.0 : 0.0;
+  tick.discrete[request_index(MissionInput::kServoFault)] = inputs.servo_fault ? 1.0 : 0.0;
   const EstimatedState female_est = estimated_state(female_meas);
   const EstimatedState male_est = estimated_state(male_meas);
 
@@ -482,26 +479,113 @@ Predicate assembly_clock_at_least(bool docked, double threshold_s, const std::st
   return Predicate::component_at_least(name, assembly_clock_index(docked), threshold_s);
 }
 
-Predicate servos_working(bool docked) {
-  return Predicate::component_at_most("docking servos working", input_index(docked, MissionInput::kServoFault), 0.5);
+Predicate servos_working() {
+  return Predicate::discrete_at_most("docking servos working", request_index(MissionInput::kServoFault), 0.5);
 }
 
-Predicate input_set(bool docked, MissionInput input, const std::string& name) {
-  return Predicate::component_at_least(name, input_index(docked, input), 0.5);
+Predicate input_set(MissionInput input, const std::string& name) {
+  return Predicate::discrete_at_least(name, request_index(input), 0.5);
 }
 
-// A reset that restarts the location clock and clears the given input latch.
+// A reset that restarts the location clock and clears the given request.
 ResetFunction consume(bool docked, MissionInput input, bool restart_assembly_clock = false) {
-  return [docked, input, restart_assembly_clock](double, ConstStateRef x, StateRef) {
+  return [docked, input, restart_assembly_clock](double, ConstStateRef x, StateRef d) {
     StateVector y = x;
     y[clock_index(docked)] = 0.0;
     if (restart_assembly_clock) y[assembly_clock_index(docked)] = 0.0;
-    y[input_index(docked, input)] = 0.0;
+    d[request_index(input)] = 0.0;
     return y;
   };
 }
 
 }  // namespace
+
+StateLayout mission_body_layout() {
+  static_assert(RigidBodyState::kPosition == 0 && RigidBodyState::kVelocity == 3 && RigidBodyState::kQuaternion == 6 &&
+                RigidBodyState::kAngularVelocity == 10 && RigidBodyState::kSize == 13);
+  StateLayout body;
+  body.segment("position_m", 3, "m", {"x", "y", "z"}, "CoG position in {W}")
+      .segment("velocity_mps", 3, "m/s", {"x", "y", "z"}, "CoG velocity in {W}")
+      .segment("attitude", 4, "1", {"w", "x", "y", "z"}, "unit quaternion, body to {W}")
+      .segment("angular_velocity_radps", 3, "rad/s", {"x", "y", "z"}, "in the body frame");
+  return body;
+}
+
+namespace {
+StateLayout with_rotors_and_clocks(StateLayout layout) {
+  layout.segment("rotor_thrust_n", L::kRotors, "N", {}, "actual rotor thrusts (female 0-3, male 4-7)")
+      .scalar("location_clock_s", "s", "time since the location was entered")
+      .scalar("assembly_clock_s", "s", "time since the assembly started");
+  return layout;
+}
+
+// The layouts name what the offsets of MissionLayout index; a mismatch is a bug here.
+const StateLayout& checked(const StateLayout& layout, std::initializer_list<std::pair<const char*, int>> offsets,
+                           int size) {
+  for (const auto& [name, offset] : offsets) {
+    if (layout.view(name).offset != offset) {
+      throw std::logic_error(std::string("mission layout: '") + name + "' is not at offset " + std::to_string(offset));
+    }
+  }
+  if (layout.dimension() != size) throw std::logic_error("mission layout: dimension mismatch");
+  return layout;
+}
+}  // namespace
+
+StateLayout mission_separate_layout() {
+  StateLayout layout;
+  layout.nest("female", mission_body_layout()).nest("male", mission_body_layout());
+  layout = with_rotors_and_clocks(std::move(layout));
+  return checked(layout,
+                 {{"female", L::kFemale},
+                  {"male", L::kMale},
+                  {"rotor_thrust_n", L::kSeparateThrusts},
+                  {"location_clock_s", L::kSeparateClock},
+                  {"assembly_clock_s", L::kSeparateAssemblyClock}},
+                 L::kSeparateSize);
+}
+
+StateLayout mission_docked_layout() {
+  StateLayout layout;
+  layout.nest("pair", mission_body_layout());
+  layout = with_rotors_and_clocks(std::move(layout));
+  return checked(layout,
+                 {{"pair", L::kPair},
+                  {"rotor_thrust_n", L::kDockedThrusts},
+                  {"location_clock_s", L::kDockedClock},
+                  {"assembly_clock_s", L::kDockedAssemblyClock}},
+                 L::kDockedSize);
+}
+
+StateLayout mission_discrete_layout() {
+  StateLayout d;
+  d.segment("rotor_command_n", L::kRotors, "N", {}, "held rotor commands, after saturation")
+      .segment("desired_thrust_n", L::kRotors, "N", {}, "the controllers' thrusts before saturation")
+      .segment("female.gust_force_n", 3, "N", {"x", "y", "z"}, "gust and push on the female in {W}")
+      .segment("male.gust_force_n", 3, "N", {"x", "y", "z"}, "gust and push on the male in {W}")
+      .scalar("female.transition_weight", "1", "W(t) of the female's controller (equation:trans_lambda)")
+      .scalar("male.transition_weight", "1", "W(t) of the male's controller")
+      .scalar("magnet_engaged", "1", "the magnet's commanded state (1 engaged)")
+      .scalar("pegs_engaged", "1", "the pegs' commanded state (1 in)")
+      .scalar("request.assemble", "1", "the operator's assemble, until an edge consumes it")
+      .scalar("request.disassemble", "1", "the operator's disassemble, until an edge consumes it")
+      .scalar("request.abort", "1", "the operator's abort, until an edge consumes it")
+      .scalar("servo_fault", "1", "the docking servos do not move while 1");
+  return checked(d,
+                 {{"rotor_command_n", L::kCommands},
+                  {"desired_thrust_n", L::kDesired},
+                  {"female.gust_force_n", L::kGustFemale},
+                  {"male.gust_force_n", L::kGustMale},
+                  {"female.transition_weight", L::kWeightFemale},
+                  {"male.transition_weight", L::kWeightMale},
+                  {"magnet_engaged", L::kMagnet},
+                  {"pegs_engaged", L::kPegs},
+                  {"request.assemble", L::kRequests + static_cast<int>(MissionInput::kAssemble)},
+                  {"request.disassemble", L::kRequests + static_cast<int>(MissionInput::kDisassemble)},
+                  {"request.abort", L::kRequests + static_cast<int>(MissionInput::kAbort)},
+                  {"servo_fault", L::kRequests + static_cast<int>(MissionInput::kServoFault)}},
+                 L::kDiscreteSize);
+}
 
 MissionModels MissionModels::from(const MissionConfig& config) {
   config.validate();
@@ -623,27 +707,8 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
                        loc::kToAssembled, loc::kAssembled, loc::kToUnit,   loc::kUndocking,
                        loc::kSeparation,  loc::kComplete,  loc::kAbort,    loc::kAbortDocked};
 
-  // State names.
-  auto body_names = [](const std::string& p) {
-    std::vector<std::string> n;
-    for (const char* s : {"x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "wx", "wy", "wz"})
-      n.push_back(p + s);
-    return n;
-  };
-  std::vector<std::string> separate_names = body_names("female_");
-  for (const auto& s : body_names("male_")) separate_names.push_back(s);
-  std::vector<std::string> docked_names = body_names("pair_");
-  for (int i = 0; i < L::kRotors; ++i) {
-    separate_names.push_back("thrust" + std::to_string(i + 1));
-    docked_names.push_back("thrust" + std::to_string(i + 1));
-  }
-  for (auto* names : {&separate_names, &docked_names}) {
-    names->push_back("clock");
-    names->push_back("assembly_clock");
-    for (const char* n : {"input_assemble", "input_disassemble", "input_abort", "input_servo_fault"}) {
-      names->push_back(n);
-    }
-  }
+  const StateLayout separate_layout = mission_separate_layout();
+  const StateLayout docked_layout = mission_docked_layout();
 
   // The flows.
   auto flow_separate = [shared](double t, ConstStateRef x, ConstStateRef d, StateRef xdot) {
@@ -667,17 +732,17 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
       .action("switch_to_unit", "the controllers switch back to the units (informational)")
       .action("abort", "the mission aborted: hold position (informational)");
   for (const char* name : {loc::kSeparated, loc::kStandby, loc::kApproach}) {
-    b.location(name).states(separate_names).flow(flow_separate);
+    b.location(name).layout(separate_layout).flow(flow_separate);
   }
-  b.location(loc::kDocking).states(separate_names).flow(flow_docking).on_entry("magnet_on").on_entry("pegs_in");
-  b.location(loc::kToAssembled).states(docked_names).flow(flow_docked).on_entry("switch_to_assembled");
-  b.location(loc::kAssembled).states(docked_names).flow(flow_docked);
-  b.location(loc::kToUnit).states(docked_names).flow(flow_docked).on_entry("switch_to_unit");
-  b.location(loc::kUndocking).states(docked_names).flow(flow_docked).on_entry("pegs_out").on_entry("magnet_off");
-  b.location(loc::kSeparation).states(separate_names).flow(flow_separate);
-  b.location(loc::kComplete).states(separate_names).flow(flow_separate).terminal();
-  b.location(loc::kAbort).states(separate_names).flow(flow_separate).terminal().on_entry("abort");
-  b.location(loc::kAbortDocked).states(docked_names).flow(flow_docked).terminal().on_entry("abort");
+  b.location(loc::kDocking).layout(separate_layout).flow(flow_docking).on_entry("magnet_on").on_entry("pegs_in");
+  b.location(loc::kToAssembled).layout(docked_layout).flow(flow_docked).on_entry("switch_to_assembled");
+  b.location(loc::kAssembled).layout(docked_layout).flow(flow_docked);
+  b.location(loc::kToUnit).layout(docked_layout).flow(flow_docked).on_entry("switch_to_unit");
+  b.location(loc::kUndocking).layout(docked_layout).flow(flow_docked).on_entry("pegs_out").on_entry("magnet_off");
+  b.location(loc::kSeparation).layout(separate_layout).flow(flow_separate);
+  b.location(loc::kComplete).layout(separate_layout).flow(flow_separate).terminal();
+  b.location(loc::kAbort).layout(separate_layout).flow(flow_separate).terminal().on_entry("abort");
+  b.location(loc::kAbortDocked).layout(docked_layout).flow(flow_docked).terminal().on_entry("abort");
 
   // Resets. Every jump restarts the location clock; the assemble command also the assembly clock.
   auto restart_clock = [](bool docked) {
@@ -717,7 +782,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
       .priority(kForwardPriority);
   b.edge(loc::kSeparated, loc::kStandby)
       .on("operator_assemble")
-      .when(input_set(false, MissionInput::kAssemble, "operator assemble"))
+      .when(input_set(MissionInput::kAssemble, "operator assemble"))
       .reset(consume(false, MissionInput::kAssemble, true))
       .urgent()
       .priority(kForwardPriority);
@@ -757,7 +822,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Capture: magnet and pegs engaged; the two bodies become one (momentum conserved).
   b.edge(loc::kDocking, loc::kToAssembled)
       .on("captured")
-      .when(clock_at_least(false, mm.mechanism_time_s, "mechanism engaged") && servos_working(false))
+      .when(clock_at_least(false, mm.mechanism_time_s, "mechanism engaged") && servos_working())
       .reset([shared](double, ConstStateRef x, StateRef) {
         const MissionModels& m = shared->models;
         StateVector y(L::kDockedSize);
@@ -767,7 +832,6 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         y.segment<L::kRotors>(L::kDockedThrusts) = x.segment<L::kRotors>(L::kSeparateThrusts);
         y[L::kDockedClock] = 0.0;
         y[L::kDockedAssemblyClock] = x[L::kSeparateAssemblyClock];
-        y.segment<kMissionInputCount>(L::kDockedInputs) = x.segment<kMissionInputCount>(L::kSeparateInputs);
         return y;
       })
       .urgent()
@@ -786,7 +850,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
       .priority(kForwardPriority);
   b.edge(loc::kAssembled, loc::kToUnit)
       .on("operator_disassemble")
-      .when(input_set(true, MissionInput::kDisassemble, "operator disassemble"))
+      .when(input_set(MissionInput::kDisassemble, "operator disassemble"))
       .reset(consume(true, MissionInput::kDisassemble))
       .urgent()
       .priority(kForwardPriority);
@@ -804,7 +868,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Release: pegs out and magnet off; the pair splits into two free units at rest relative to each other.
   b.edge(loc::kUndocking, loc::kSeparation)
       .on("released")
-      .when(clock_at_least(true, mm.mechanism_time_s, "mechanism released") && servos_working(true))
+      .when(clock_at_least(true, mm.mechanism_time_s, "mechanism released") && servos_working())
       .reset([shared](double, ConstStateRef x, StateRef) {
         const MissionModels& m = shared->models;
         const RigidBodyStateVector pair = usable(x.segment<RigidBodyState::kSize>(L::kPair));
@@ -814,7 +878,6 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         y.segment<L::kRotors>(L::kSeparateThrusts) = x.segment<L::kRotors>(L::kDockedThrusts);
         y[L::kSeparateClock] = 0.0;
         y[L::kSeparateAssemblyClock] = x[L::kDockedAssemblyClock];
-        y.segment<kMissionInputCount>(L::kSeparateInputs) = x.segment<kMissionInputCount>(L::kDockedInputs);
         return y;
       })
       .urgent()
@@ -831,7 +894,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Hazards and timeouts → abort (separate layout) or abort_docked (docked layout).
   const SafetyConfig& s = c.safety;
   // An edge to abort (abort_docked from the docked layout): restarts the clock and clears the input
-  // latch it consumes, if any; out of docking (before capture) it also releases the mechanism so
+  // request it consumes, if any; out of docking (before capture) it also releases the mechanism so
   // that the male can back off.
   auto hazard = [&](const char* from, const std::string& label, Predicate guard,
                     std::optional<MissionInput> consumed = std::nullopt) {
@@ -843,7 +906,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
         .reset([docked, release, consumed](double, ConstStateRef x, StateRef d) {
           StateVector y = x;
           y[clock_index(docked)] = 0.0;
-          if (consumed) y[input_index(docked, *consumed)] = 0.0;
+          if (consumed) d[request_index(*consumed)] = 0.0;
           if (release) {
             d[L::kMagnet] = 0.0;
             d[L::kPegs] = 0.0;
@@ -930,9 +993,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // The operator's abort, from every location that is not an end.
   for (const char* from : {loc::kSeparated, loc::kStandby, loc::kApproach, loc::kDocking, loc::kSeparation,
                            loc::kToAssembled, loc::kAssembled, loc::kToUnit, loc::kUndocking}) {
-    hazard(from, "operator_abort", input_set(is_docked_location(from), MissionInput::kAbort, "operator abort"),
-           MissionInput::kAbort)
-        .urgent();
+    hazard(from, "operator_abort", input_set(MissionInput::kAbort, "operator abort"), MissionInput::kAbort).urgent();
   }
   for (const char* from : {loc::kStandby, loc::kApproach, loc::kDocking}) {
     hazard(from, "assembly_timeout", assembly_clock_at_least(false, s.assembly_timeout_s, "assembly timeout"));
@@ -954,13 +1015,6 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   d0[L::kWeightFemale] = 1.0;
   d0[L::kWeightMale] = 1.0;
 
-  std::vector<std::string> discrete_names;
-  for (int i = 0; i < L::kRotors; ++i) discrete_names.push_back("command" + std::to_string(i + 1));
-  for (int i = 0; i < L::kRotors; ++i) discrete_names.push_back("desired" + std::to_string(i + 1));
-  for (const char* n : {"gust_female_x", "gust_female_y", "gust_female_z", "gust_male_x", "gust_male_y", "gust_male_z",
-                        "weight_female", "weight_male", "magnet", "pegs"}) {
-    discrete_names.emplace_back(n);
-  }
   b.every(kMissionControlEvent, c.controllers.control_period_s, [shared](Tick& tick) { control_tick(*shared, tick); });
   b.every(kMissionDisturbanceEvent, c.controllers.control_period_s,
           [shared](Tick& tick) { disturbance_tick(*shared, tick); });
@@ -1009,7 +1063,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   take_off(*prototype.male, c.male, male_model, mm.male_rotors, L::kMale, kUnitRotors);
   d0.segment<L::kRotors>(L::kCommands) = x0.segment<L::kRotors>(L::kSeparateThrusts);
   d0.segment<L::kRotors>(L::kDesired) = x0.segment<L::kRotors>(L::kSeparateThrusts);
-  b.discrete(discrete_names, d0);
+  b.discrete(mission_discrete_layout(), d0);
   b.initial(loc::kSeparated, x0);
   b.abstract_state([prototype] { return std::any(prototype.clone_fresh()); });
   return b.spec();

@@ -37,6 +37,8 @@ struct EventRecord {
   int iteration = 0;              ///< index of this jump among jumps at the same instant
   StateVector pre_state;
   StateVector post_state;
+  StateVector pre_discrete;          ///< the discrete variables before the reset
+  StateVector post_discrete;         ///< and after it
   std::vector<std::string> actions;  ///< edge actions then entry actions of the target
 };
 

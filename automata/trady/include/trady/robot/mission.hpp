@@ -24,6 +24,7 @@
 #include "trady/automata/execution_context.hpp"
 #include "trady/automata/hybrid_automaton.hpp"
 #include "trady/automata/simulation_options.hpp"
+#include "trady/automata/state_layout.hpp"
 #include "trady/automata/trace.hpp"
 #include "trady/dynamics/assembly.hpp"
 #include "trady/dynamics/newton_euler.hpp"
@@ -32,28 +33,27 @@
 
 namespace trady {
 
-/// Indices into the mission automaton's vectors.
+/// Offsets into the mission automaton's vectors, for the mission's own files (flows, resets, the
+/// controllers' tick, its reports). Everything else addresses the state by name through the
+/// layouts (mission_separate_layout() and the others below), which a test checks against these.
 struct MissionLayout {
-  // Separate layout: [female 13 | male 13 | actual thrusts 8 | location clock | assembly clock |
-  // inputs 4]. The inputs are latches the control tick sets from MissionInputs (0 or 1, no flow):
-  // operator assemble, disassemble, abort, and a docking-servo fault.
+  // Separate layout: [female 13 | male 13 | actual thrusts 8 | location clock | assembly clock].
   static constexpr int kFemale = 0;
   static constexpr int kMale = 13;
   static constexpr int kSeparateThrusts = 26;
   static constexpr int kSeparateClock = 34;
   static constexpr int kSeparateAssemblyClock = 35;
-  static constexpr int kSeparateInputs = 36;  ///< the MissionInput latches (kInputCount)
-  static constexpr int kSeparateSize = 40;
-  // Docked layout: [pair 13 | actual thrusts 8 | location clock | assembly clock | inputs 4].
+  static constexpr int kSeparateSize = 36;
+  // Docked layout: [pair 13 | actual thrusts 8 | location clock | assembly clock].
   static constexpr int kPair = 0;
   static constexpr int kDockedThrusts = 13;
   static constexpr int kDockedClock = 21;
   static constexpr int kDockedAssemblyClock = 22;
-  static constexpr int kDockedInputs = 23;
-  static constexpr int kDockedSize = 27;
+  static constexpr int kDockedSize = 23;
   // Discrete variables: held rotor commands (after saturation), the desired thrusts before
-  // saturation, each unit's gust force in {W}, the transition weight W of each unit, and the
-  // mechanism's commanded state (1 engaged, 0 released).
+  // saturation, each unit's gust force in {W}, the transition weight W of each unit, the
+  // mechanism's commanded state (1 engaged, 0 released), and the requests (0 or 1) the control
+  // tick sets from MissionInputs: operator assemble, disassemble, abort, and a docking-servo fault.
   static constexpr int kCommands = 0;
   static constexpr int kDesired = 8;
   static constexpr int kGustFemale = 16;
@@ -62,13 +62,27 @@ struct MissionLayout {
   static constexpr int kWeightMale = 23;
   static constexpr int kMagnet = 24;
   static constexpr int kPegs = 25;
-  static constexpr int kDiscreteSize = 26;
+  static constexpr int kRequests = 26;  ///< the MissionInput requests (kMissionInputCount)
+  static constexpr int kDiscreteSize = 30;
   static constexpr int kRotors = 8;
 };
 
-/// The input latches, in layout order (offsets from kSeparateInputs / kDockedInputs).
+/// The requests, in layout order (offsets from MissionLayout::kRequests in the discrete variables).
 enum class MissionInput { kAssemble = 0, kDisassemble = 1, kAbort = 2, kServoFault = 3 };
 inline constexpr int kMissionInputCount = 4;
+
+/// A unit's (or the pair's) rigid-body state: position_m, velocity_mps (in {W}), attitude
+/// (quaternion w, x, y, z: body to world), angular_velocity_radps (in the body frame).
+StateLayout mission_body_layout();
+/// The separate layout: female.*, male.* (mission_body_layout()), rotor_thrust_n[8] (actual
+/// thrusts, female's 0–3, male's 4–7), location_clock_s, assembly_clock_s.
+StateLayout mission_separate_layout();
+/// The docked layout: pair.*, rotor_thrust_n[8], location_clock_s, assembly_clock_s.
+StateLayout mission_docked_layout();
+/// The discrete variables: rotor_command_n[8], desired_thrust_n[8], female.gust_force_n,
+/// male.gust_force_n, female.transition_weight, male.transition_weight, magnet_engaged,
+/// pegs_engaged, request.assemble, request.disassemble, request.abort, servo_fault.
+StateLayout mission_discrete_layout();
 
 /// The mission's time events, both at the control period and in this order at each instant: the
 /// robot's control tick (measurement, inputs, controllers, rotor commands) and the plant's
@@ -150,8 +164,9 @@ struct MissionLog {
 
 /// What a test harness or an operator can do to a running mission between two simulation
 /// segments (`Simulator::run(context)` with a later end time). The control tick reads these at its
-/// next tick: the operator commands become latches in the state that urgent edges consume (so they
-/// take effect at the tick, in both guard semantics); the rest acts on the controllers.
+/// next tick: the operator commands become requests in the discrete variables that urgent edges
+/// consume (so they take effect at the tick, in both guard semantics); the rest acts on the
+/// controllers.
 struct MissionInputs {
   bool assemble = false;     ///< start the assembly now (separated → standby), besides the timeline
   bool disassemble = false;  ///< start the disassembly now (assembled → to_unit), besides the timeline
