@@ -121,7 +121,7 @@ void deterministic_choice_case(const MissionUnderTest& m) {
                            from_roll_pitch_yaw(c.pair_roll_pitch_yaw_rad), c.clock_s, c.assembly_clock_s);
   int shared_outcomes = 0;
   for (LocationId id = 0; id < h.location_count(); ++id) {
-    const StateVector& x = h.location(id).dimension == MissionLayout::kSeparateSize ? separate : docked;
+    const StateVector& x = h.location(id).dimension == separate.size() ? separate : docked;
     if (const auto conflict =
             highest_priority_conflict(h, id, c.time_s, x, h.initial_discrete(), DeterminismRule::kSameOutcome)) {
       RC_FAIL(*conflict);

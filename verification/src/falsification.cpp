@@ -83,7 +83,7 @@ MissionConfig as_written_and_read_back(const MissionConfig& c) {
 }
 
 bool docked(const HybridAutomaton& h, LocationId location) {
-  return h.location(location).dimension == MissionLayout::kDockedSize;
+  return h.location(location).layout.find_segment("pair.position_m") != nullptr;
 }
 
 // The probe's true relative pose in the female's {C} frame and whether it is at or inside the mouth.

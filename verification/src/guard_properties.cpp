@@ -244,7 +244,7 @@ void mission_edges_case(const MissionUnderTest& m) {
 void state_builder_case(const MissionUnderTest& m) {
   const RelativePose p = *gen_pose(m.config.tolerances);
   const StateVector x = random_state(m, p);
-  RC_ASSERT(x.size() == MissionLayout::kSeparateSize);
+  RC_ASSERT(x.size() == m.automaton.location(m.automaton.location_id(loc::kStandby)).layout.dimension());
   const RelativePose seen = seen_by_guards(m, x);
   RC_LOG() << "seen: ";
   showValue(seen, RC_LOG());

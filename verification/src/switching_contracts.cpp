@@ -77,10 +77,11 @@ void check_contracts(const MissionConfig& c, const MissionRun& run) {
                 1e-12 * (1.0 + s.position_integral_before_mps2[u].norm()));
     }
   }
+  const SegmentView rotor_commands = run.automaton->discrete_layout().view("rotor_command_n");
   for (const TraceSample& sample : run.result.trace) {
     RC_ASSERT(sample.state.allFinite());
     RC_ASSERT(sample.discrete.allFinite());
-    const auto commands = sample.discrete.segment<MissionLayout::kRotors>(MissionLayout::kCommands);
+    const auto commands = rotor_commands.of(sample.discrete);
     RC_ASSERT(commands.minCoeff() >= 0.0);
     RC_ASSERT(commands.maxCoeff() <= c.max_thrust_n);
   }

@@ -43,7 +43,7 @@ enum class DeterminismRule {
                                                                    ConstStateRef discrete,
                                                                    DeterminismRule rule = DeterminismRule::kSingleEdge);
 
-/// A state of the mission's separate layout (dim MissionLayout::kSeparateSize) in which the FSM's
+/// A state of the mission's separate layout (mission_separate_layout()) in which the FSM's
 /// guards see exactly `male_in_female` (up to rounding, ≤ 1e-12; the yaw wrapped into (−π, π]):
 ///  - the female's {C} frame is level, with yaw `female_yaw_rad`, its CoG at (0, 0, altitude_m) [m];
 ///  - the male's {C} frame is level, at the relative pose in the female's {C} frame; the units'
@@ -55,7 +55,7 @@ enum class DeterminismRule {
                                                            const RelativePose& male_in_female, double female_yaw_rad,
                                                            double altitude_m, double clock_s, double assembly_clock_s);
 
-/// A state of the mission's docked layout (dim MissionLayout::kDockedSize): the pair's CoG at
+/// A state of the mission's docked layout (mission_docked_layout()): the pair's CoG at
 /// `pair_position_m` [m] with attitude `pair_attitude` (normalised here), at rest; every rotor
 /// thrust an eighth of the pair's true weight [N]; the two clocks [s].
 /// @throws std::invalid_argument for a non-finite argument or a zero quaternion.

@@ -24,7 +24,7 @@ namespace trady {
 ///  - every jump is allowed by abstract_fsm_allows;
 ///  - Approach is entered from Standby only while #1 holds, Docking only while #2 holds (re-evaluated
 ///    on the FSM's measured relative pose at the jump, within `tolerance` of the normalised margin);
-///  - the docking lock (magnet and pegs, MissionLayout::kMagnet/kPegs) is engaged in every location
+///  - the docking lock (magnet_engaged and pegs_engaged) is engaged in every location
 ///    between capture and the release command, and it goes from engaged to released only on the jump
 ///    into Undocking or on a jump out of Docking before capture;
 ///  - every unit's CoG stays above safety.floor_m − floor_margin_m;
