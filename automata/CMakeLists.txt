@@ -6,6 +6,8 @@ trady_add_library(automata
     src/execution_context.cpp
     src/graph_analysis.cpp
     src/cvode_integrator.cpp
+    src/erk_integrator.cpp
+    src/ode_integrator.cpp
     src/declarations.cpp
     src/discrete_semantics.cpp
     src/names.cpp
@@ -15,5 +17,5 @@ trady_add_library(automata
     src/trace.cpp
     src/trace_io.cpp
   PUBLIC_DEPS trady::guards Eigen3::Eigen Boost::graph
-  PRIVATE_DEPS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+  PRIVATE_DEPS SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
                SUNDIALS::sunlinsoldense_shared nlohmann_json::nlohmann_json)

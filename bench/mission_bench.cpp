@@ -3,7 +3,7 @@
 // itself, resets, trace output). Each automaton function is wrapped with a timer, so the shares are
 // measured, not estimated; the wrapping costs about two clock reads per call, reported separately.
 //
-//   bench_mission [--end S] [--repeat N] [--sampled] [--method adams_fixed_point|adams|bdf]
+//   bench_mission [--end S] [--repeat N] [--sampled] [--method NAME] [--rtol R] [--atol A]
 
 #include <chrono>
 #include <cstdio>
@@ -95,6 +95,8 @@ int main(int argc, char** argv) {
   int repeat = 3;
   bool sampled = false;
   std::string method;
+  double rtol = 0.0;
+  double atol = 0.0;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--end") == 0 && i + 1 < argc) {
       end_s = std::atof(argv[++i]);
@@ -104,18 +106,30 @@ int main(int argc, char** argv) {
       sampled = true;
     } else if (std::strcmp(argv[i], "--method") == 0 && i + 1 < argc) {
       method = argv[++i];
+    } else if (std::strcmp(argv[i], "--rtol") == 0 && i + 1 < argc) {
+      rtol = std::atof(argv[++i]);
+    } else if (std::strcmp(argv[i], "--atol") == 0 && i + 1 < argc) {
+      atol = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: bench_mission [--end S] [--repeat N] [--sampled] [--method adams_fixed_point|adams|bdf]\n");
+                   "usage: bench_mission [--end S] [--repeat N] [--sampled] [--method NAME] [--rtol R] [--atol A]\n");
       return 2;
     }
   }
   trady::MissionConfig config = trady::MissionConfig::paper_default();
   if (end_s > 0.0) config.end_time_s = end_s;
   if (sampled) config.semantics = trady::GuardSemantics::kSampled;
-  if (method == "bdf") config.integrator = trady::Integrator::kBdf;
-  if (method == "adams") config.integrator = trady::Integrator::kAdams;
-  if (method == "adams_fixed_point") config.integrator = trady::Integrator::kAdamsFixedPoint;
+  if (!method.empty()) {
+    const auto integrator = trady::parse_integrator(method);
+    if (!integrator) {
+      std::fprintf(stderr, "bench_mission: unknown --method '%s'; one of %s\n", method.c_str(),
+                   trady::integrator_names().c_str());
+      return 2;
+    }
+    config.integrator = *integrator;
+  }
+  if (rtol > 0.0) config.relative_tolerance = rtol;
+  if (atol > 0.0) config.absolute_tolerance = atol;
 
   std::printf("bench_mission: the default TRADY mission, %s semantics, %s (%s build)\n",
               std::string(trady::to_string(config.semantics)).c_str(),

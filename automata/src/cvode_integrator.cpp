@@ -10,7 +10,7 @@ void check_cvode(int flag, const char* call) {
   if (flag >= 0) return;
   const char* name = CVodeGetReturnFlagName(flag);
   std::string text = std::string(call) + " failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")";
-  throw CvodeError(text);
+  throw SolverError(text);
 }
 
 SundialsContext::SundialsContext() {
@@ -88,7 +88,7 @@ void CvodeIntegrator::restart(double t0, ConstStateRef x0, RhsCallback rhs, Root
   }
 }
 
-int CvodeIntegrator::step(double stop_time, double& t_reached) {
+StepResult CvodeIntegrator::step(double stop_time, double& t_reached) {
   check_cvode(CVodeSetStopTime(memory_.get(), stop_time), "CVodeSetStopTime");
   pending_exception_ = nullptr;
   last_error_.clear();
@@ -96,10 +96,12 @@ int CvodeIntegrator::step(double stop_time, double& t_reached) {
   if (pending_exception_) std::rethrow_exception(std::exchange(pending_exception_, nullptr));
   if (flag < 0) {
     const char* name = CVodeGetReturnFlagName(flag);
-    throw CvodeError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")" +
-                     (last_error_.empty() ? "" : ": " + last_error_));
+    throw SolverError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")" +
+                      (last_error_.empty() ? "" : ": " + last_error_));
   }
-  return flag;
+  return flag == CV_ROOT_RETURN    ? StepResult::kRoot
+         : flag == CV_TSTOP_RETURN ? StepResult::kStopTime
+                                   : StepResult::kStep;
 }
 
 ConstStateRef CvodeIntegrator::state() const { return storage_; }

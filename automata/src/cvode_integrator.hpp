@@ -21,73 +21,34 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "trady/automata/simulation_options.hpp"
-#include "trady/automata/trace.hpp"
-#include "trady/guards/state.hpp"
+#include "ode_integrator.hpp"
 
 namespace trady::detail {
 
-/// A failure reported by SUNDIALS (as opposed to an exception thrown by a model callback).
-class CvodeError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Throws CvodeError("<call> failed with code N (<CVODE's name for N>)") when flag < 0.
+/// Throws SolverError("<call> failed with code N (<CVODE's name for N>)") when flag < 0.
 void check_cvode(int flag, const char* call);
 
-class SundialsContext {
- public:
-  SundialsContext();
-  ~SundialsContext();
-  SundialsContext(const SundialsContext&) = delete;
-  SundialsContext& operator=(const SundialsContext&) = delete;
-  [[nodiscard]] SUNContext get() const { return context_; }
-
- private:
-  SUNContext context_ = nullptr;
-};
-
-/// Right-hand side ẋ = f(t, x) of the current location.
-using RhsCallback = std::function<void(double t, ConstStateRef x, StateRef xdot)>;
-/// Root functions g_i(t, x), written to `values`.
-using RootCallback = std::function<void(double t, ConstStateRef x, std::span<double> values)>;
-
-struct IntegratorSettings {
-  Integrator method = Integrator::kBdf;
-  double relative_tolerance = 1e-8;
-  double absolute_tolerance = 1e-10;
-  double max_step_s = 0.0;
-};
-
 /// One CVODE instance for a fixed state dimension.
-class CvodeIntegrator {
+class CvodeIntegrator final : public OdeIntegrator {
  public:
   CvodeIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings);
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  [[nodiscard]] int dimension() const { return dimension_; }
-
-  /// (Re)starts at (t0, x0) with a new right-hand side and root set: CVodeInit the first time,
-  /// CVodeReInit afterwards, then CVodeRootInit and CVodeSetRootDirection.
-  void restart(double t0, ConstStateRef x0, RhsCallback rhs, RootCallback roots, const std::vector<int>& directions);
-
-  /// One internal step (CV_ONE_STEP) not past stop_time. Returns CV_SUCCESS, CV_ROOT_RETURN or
-  /// CV_TSTOP_RETURN; `t_reached` is set to the time reached.
-  /// @throws what a callback threw, or std::runtime_error with CVODE's message on failure.
-  int step(double stop_time, double& t_reached);
-
-  /// The state CVODE returned from the last step (dim n).
-  [[nodiscard]] ConstStateRef state() const;
-  /// Dense output y(t) for t within the last step (CVodeGetDky, k = 0).
-  void interpolate(double t, StateRef y) const;
-  /// rootsfound of the last CV_ROOT_RETURN: ±1 for a crossing in that direction, 0 otherwise.
-  [[nodiscard]] std::vector<int> roots_found() const;
-
-  /// Adds this instance's counters since the last restart to `statistics`.
-  void accumulate_statistics(SolverStatistics& statistics) const;
+  [[nodiscard]] int dimension() const override { return dimension_; }
+  /// CVodeReInit (a multistep method restarts at order 1), then CVodeRootInit and
+  /// CVodeSetRootDirection when the root set changed.
+  void restart(double t0, ConstStateRef x0, RhsCallback rhs, RootCallback roots,
+               const std::vector<int>& directions) override;
+  /// One internal step (CV_ONE_STEP) not past stop_time.
+  StepResult step(double stop_time, double& t_reached) override;
+  [[nodiscard]] ConstStateRef state() const override;
+  /// CVodeGetDky, k = 0.
+  void interpolate(double t, StateRef y) const override;
+  [[nodiscard]] std::vector<int> roots_found() const override;
+  /// CVODE's counters since the last restart (CVodeReInit resets them).
+  void accumulate_statistics(SolverStatistics& statistics) const override;
 
  private:
   static int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);

@@ -91,7 +91,7 @@ class Run {
     } catch (const RunStop& stop) {
       result_.status = stop.status;
       result_.message = stop.message;
-    } catch (const detail::CvodeError& e) {
+    } catch (const detail::SolverError& e) {
       result_.status = RunStatus::kSolverFailure;
       result_.message = "solver failure in location '" + automaton_.location(c_.location).name +
                         "' near t = " + format_time(c_.time_s) + ": " + e.what();
@@ -164,7 +164,7 @@ class Run {
         continue;
       }
       double reached = c_.time_s;
-      const int flag = integrator_->step(stop, reached);
+      const detail::StepResult flag = integrator_->step(stop, reached);
       if (++steps > options_.max_steps) {
         throw RunStop{RunStatus::kSolverFailure,
                       "more than max_steps = " + std::to_string(options_.max_steps) +
@@ -173,9 +173,9 @@ class Run {
       emit_outputs(reached);
       c_.time_s = reached;
       c_.state = integrator_->state();
-      if (flag == CV_ROOT_RETURN) {
+      if (flag == detail::StepResult::kRoot) {
         handle_roots();
-      } else if (flag == CV_TSTOP_RETURN && stop < end_time_) {
+      } else if (flag == detail::StepResult::kStopTime && stop < end_time_) {
         restart_solver(/*shift_near_zero_roots=*/process_instant());
       }
     }
@@ -279,7 +279,7 @@ class Run {
       integrator_.reset();
       const detail::IntegratorSettings settings{options_.integrator, options_.relative_tolerance,
                                                 options_.absolute_tolerance, options_.max_step_s};
-      integrator_ = std::make_unique<detail::CvodeIntegrator>(sundials_, loc.dimension, settings);
+      integrator_ = detail::make_integrator(sundials_, loc.dimension, settings);
     }
     const RootLayout& layout = layouts_[c_.location];
     // After a jump, a root function that sits within root_hysteresis of zero is shifted to read
@@ -321,7 +321,7 @@ class Run {
   double end_time_ = 0.0;  // options_.end_time_s, or earlier once a terminal location is entered
 
   detail::SundialsContext sundials_;  // declared before the integrator: outlives it
-  std::unique_ptr<detail::CvodeIntegrator> integrator_;
+  std::unique_ptr<detail::OdeIntegrator> integrator_;
   std::vector<double> offsets_;  // per root function, see restart_solver
 
   double output_origin_ = 0.0;

@@ -410,14 +410,11 @@ MissionConfig Parser::parse(std::string_view yaml_text, const MissionConfig& bas
     const Entries s = map(*e, {"method", "relative_tolerance", "absolute_tolerance"});
     if (const Entry* method = find(s, "method")) {
       const std::string v = text(*method);
-      if (v == "adams_fixed_point") {
-        c.integrator = Integrator::kAdamsFixedPoint;
-      } else if (v == "adams") {
-        c.integrator = Integrator::kAdams;
-      } else if (v == "bdf") {
-        c.integrator = Integrator::kBdf;
+      if (const auto integrator = parse_integrator(v)) {
+        c.integrator = *integrator;
       } else {
-        fail(*method, "expected adams_fixed_point, adams or bdf (CVODE's method), got '" + v + "'");
+        fail(*method, "expected one of " + integrator_names() +
+                          " (CVODE's multistep methods, or an explicit Runge–Kutta table of ARKODE), got '" + v + "'");
       }
     }
     read(s, "relative_tolerance", c.relative_tolerance);

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "trady/automata/simulator.hpp"
 #include "trady/examples/bouncing_ball.hpp"
@@ -73,6 +74,29 @@ TEST(BouncingBall, BdfAlsoMatchesTheClosedForm) {
   ASSERT_GE(result.events.size(), 10u);
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(result.events[k].time_s, expected[k], 1e-9) << "bounce " << k + 1;
 }
+
+// ARKODE's explicit Runge–Kutta tables at the ball's options keep the closed-form bound.
+class BouncingBallErk : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(BouncingBallErk, MatchesTheClosedForm) {
+  const BouncingBallParameters p;
+  SimulationOptions options = bouncing_ball_options(p);
+  options.integrator = GetParam();
+  const SimulationResult result = Simulator(make_bouncing_ball(p), options).run();
+  const auto expected = bouncing_ball_bounce_times(p, 10);
+  ASSERT_GE(result.events.size(), 10u) << result.message;
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(result.events[k].time_s, expected[k], 1e-9) << "bounce " << k + 1;
+  EXPECT_GT(result.statistics.steps, 0);
+  EXPECT_GT(result.statistics.root_evaluations, 0);
+  EXPECT_EQ(result.statistics.jacobian_evaluations, 0);  // explicit: no Newton iteration
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, BouncingBallErk,
+                         ::testing::Values(Integrator::kErkBogackiShampine, Integrator::kErkDormandPrince,
+                                           Integrator::kErkVerner),
+                         [](const ::testing::TestParamInfo<Integrator>& info) {
+                           return std::string(to_string(info.param));
+                         });
 
 TEST(BouncingBall, RejectsRestitutionOutsideTheOpenUnitInterval) {
   BouncingBallParameters p;

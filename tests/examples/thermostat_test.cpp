@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "trady/automata/simulator.hpp"
 #include "trady/examples/thermostat.hpp"
 
@@ -37,6 +39,48 @@ TEST(Thermostat, FirstTwentySwitchTimesMatchClosedFormAtRtol1e12) {
   const auto expected = thermostat_switch_times(p, 20);
   ASSERT_GE(result.events.size(), 20u);
   for (int k = 0; k < 20; ++k) EXPECT_NEAR(result.events[k].time_s, expected[k], 1e-9) << "switch " << k + 1;
+}
+
+// ARKODE's explicit Runge–Kutta tables at the thermostat's options keep its interval bound.
+class ThermostatErk : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(ThermostatErk, SwitchingIntervalsMatchTheClosedForm) {
+  const ThermostatParameters p;
+  SimulationOptions options = thermostat_options(p);
+  options.integrator = GetParam();
+  const SimulationResult result = Simulator(make_thermostat(p), options).run();
+  ASSERT_EQ(result.status, RunStatus::kCompleted) << result.message;
+  const auto expected = thermostat_switch_times(p, 20);
+  ASSERT_GE(result.events.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    const double simulated_interval = result.events[k].time_s - (k ? result.events[k - 1].time_s : 0.0);
+    const double exact_interval = expected[k] - (k ? expected[k - 1] : 0.0);
+    EXPECT_NEAR(simulated_interval, exact_interval, 1e-9) << "interval ending at switch " << k + 1;
+  }
+}
+
+// Verner 6(5) is left out: ARKODE's dense output (on which the roots are located) has degree at
+// most 5, so with the long steps an order-6 method takes at rtol 1e-10 the switching times are off
+// by up to 5e-8 s per interval (measured); VernerLocatesRootsOnlyToItsInterpolant states that bound.
+INSTANTIATE_TEST_SUITE_P(Tables, ThermostatErk,
+                         ::testing::Values(Integrator::kErkBogackiShampine, Integrator::kErkDormandPrince),
+                         [](const ::testing::TestParamInfo<Integrator>& info) {
+                           return std::string(to_string(info.param));
+                         });
+
+TEST(Thermostat, VernerLocatesRootsOnlyToItsInterpolant) {
+  const ThermostatParameters p;
+  SimulationOptions options = thermostat_options(p);
+  options.integrator = Integrator::kErkVerner;
+  const SimulationResult result = Simulator(make_thermostat(p), options).run();
+  ASSERT_EQ(result.status, RunStatus::kCompleted) << result.message;
+  const auto expected = thermostat_switch_times(p, 20);
+  ASSERT_GE(result.events.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    const double simulated_interval = result.events[k].time_s - (k ? result.events[k - 1].time_s : 0.0);
+    const double exact_interval = expected[k] - (k ? expected[k - 1] : 0.0);
+    EXPECT_NEAR(simulated_interval, exact_interval, 1e-7) << "interval ending at switch " << k + 1;
+  }
 }
 
 TEST(Thermostat, ClosedFormOfTheFirstSwitch) {

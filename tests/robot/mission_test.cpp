@@ -311,3 +311,55 @@ TEST(MissionInputs, OperatorDisassembleAndSensorDropout) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+// The explicit Runge–Kutta integrator against a tight reference: the default mission with
+// Dormand–Prince 5(4) at the scenario's tolerances (rtol 1e-6, atol 1e-8) takes the jumps of CVODE
+// BDF at rtol 1e-10, atol 1e-12 — the same locations, every jump within 1e-6 s in continuous
+// semantics and at the same ticks in sampled semantics — and ends within 1e-4 of its state.
+MissionRun reference_run(GuardSemantics semantics) {
+  MissionConfig c = MissionConfig::paper_default();
+  c.semantics = semantics;
+  c.integrator = Integrator::kBdf;
+  c.relative_tolerance = 1e-10;
+  c.absolute_tolerance = 1e-12;
+  return run_mission(c);
+}
+
+MissionRun erk_run(GuardSemantics semantics) {
+  MissionConfig c = MissionConfig::paper_default();
+  c.semantics = semantics;
+  c.integrator = Integrator::kErkDormandPrince;
+  c.relative_tolerance = 1e-6;
+  c.absolute_tolerance = 1e-8;
+  return run_mission(c);
+}
+
+void expect_same_jumps(const MissionRun& got, const MissionRun& want, double tolerance_s) {
+  ASSERT_EQ(got.result.status, RunStatus::kCompleted) << got.result.message;
+  ASSERT_EQ(got.result.events.size(), want.result.events.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < got.result.events.size(); ++i) {
+    EXPECT_EQ(got.result.events[i].label, want.result.events[i].label) << i;
+    EXPECT_EQ(got.result.events[i].to, want.result.events[i].to) << i;
+    worst = std::max(worst, std::abs(got.result.events[i].time_s - want.result.events[i].time_s));
+  }
+  EXPECT_LE(worst, tolerance_s);
+  const StateVector& a = got.result.final_state;
+  const StateVector& b = want.result.final_state;
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-4) << "final state";
+}
+
+TEST(MissionIntegrators, DormandPrinceTakesTheJumpsOfATightBdfReference) {
+  expect_same_jumps(erk_run(GuardSemantics::kContinuous), reference_run(GuardSemantics::kContinuous), 1e-6);
+}
+
+TEST(MissionIntegrators, DormandPrinceTakesTheSameTicksInSampledSemantics) {
+  expect_same_jumps(erk_run(GuardSemantics::kSampled), reference_run(GuardSemantics::kSampled), 0.0);
+}
+
+}  // namespace
+}  // namespace trady

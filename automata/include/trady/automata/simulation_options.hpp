@@ -1,19 +1,42 @@
 #pragma once
 // Settings of one simulation run.
 
+#include <array>
 #include <limits>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace trady {
 
-/// CVODE's linear multistep method.
+/// The integrator of the continuous phases: one of CVODE's linear multistep methods, or an
+/// explicit adaptive Runge–Kutta method of ARKODE's ERKStep (named by its Butcher table).
 enum class Integrator {
-  kBdf,    ///< backward differentiation formulas with Newton iteration and a dense linear solver
-  kAdams,  ///< Adams–Moulton (non-stiff problems), also with Newton iteration and the dense solver
-  /// Adams–Moulton with fixed-point iteration: no Jacobian and no linear algebra, the cheapest per
-  /// step for non-stiff problems whose steps are short anyway (e.g. cut by a fast sampled controller).
+  kBdf,    ///< CVODE: backward differentiation formulas, Newton iteration with a dense linear solver
+  kAdams,  ///< CVODE: Adams–Moulton (non-stiff problems), also with Newton iteration and the dense solver
+  /// CVODE: Adams–Moulton with fixed-point iteration: no Jacobian and no linear algebra, the cheapest
+  /// multistep choice for non-stiff problems whose steps are short anyway.
   kAdamsFixedPoint,
+  /// ERKStep, Bogacki–Shampine 3(2), 4 stages: cheap per step at loose tolerances.
+  kErkBogackiShampine,
+  /// ERKStep, Dormand–Prince 5(4), 7 stages (first same as last).
+  kErkDormandPrince,
+  /// ERKStep, Verner 6(5), 8 stages: for tight tolerances.
+  kErkVerner,
 };
+
+/// Every integrator, in declaration order (for parsers and help texts).
+inline constexpr std::array<Integrator, 6> kIntegrators{Integrator::kBdf,
+                                                        Integrator::kAdams,
+                                                        Integrator::kAdamsFixedPoint,
+                                                        Integrator::kErkBogackiShampine,
+                                                        Integrator::kErkDormandPrince,
+                                                        Integrator::kErkVerner};
+
+/// A one-step explicit Runge–Kutta method (ARKODE), as opposed to CVODE's multistep methods.
+constexpr bool is_explicit_runge_kutta(Integrator i) {
+  return i == Integrator::kErkBogackiShampine || i == Integrator::kErkDormandPrince || i == Integrator::kErkVerner;
+}
 
 /// How guards are evaluated.
 enum class GuardSemantics {
@@ -65,7 +88,34 @@ struct SimulationOptions {
 };
 
 constexpr std::string_view to_string(Integrator i) {
-  return i == Integrator::kBdf ? "bdf" : i == Integrator::kAdams ? "adams" : "adams_fixed_point";
+  switch (i) {
+    case Integrator::kBdf:
+      return "bdf";
+    case Integrator::kAdams:
+      return "adams";
+    case Integrator::kAdamsFixedPoint:
+      return "adams_fixed_point";
+    case Integrator::kErkBogackiShampine:
+      return "erk_bogacki_shampine";
+    case Integrator::kErkDormandPrince:
+      return "erk_dormand_prince";
+    case Integrator::kErkVerner:
+      return "erk_verner";
+  }
+  return "?";
+}
+/// The integrator named `name` (to_string's names), or nothing.
+constexpr std::optional<Integrator> parse_integrator(std::string_view name) {
+  for (Integrator i : kIntegrators) {
+    if (to_string(i) == name) return i;
+  }
+  return std::nullopt;
+}
+/// "bdf, adams, …" for messages.
+inline std::string integrator_names() {
+  std::string names;
+  for (Integrator i : kIntegrators) names += (names.empty() ? "" : ", ") + std::string(to_string(i));
+  return names;
 }
 constexpr std::string_view to_string(GuardSemantics s) {
   return s == GuardSemantics::kContinuous ? "continuous" : "sampled";
