@@ -7,6 +7,7 @@
 #include <map>
 #include <ostream>
 #include <stdexcept>
+#include <vector>
 
 #include "mission_outputs.hpp"
 #include "mission_plots.hpp"
@@ -90,6 +91,14 @@ void add_override_options(CLI::App* sub, ScenarioOverrides& overrides, bool with
          "Guard semantics: continuous (rootfinding) or sampled (checked at the 40 Hz ticks)")
       ->check(CLI::IsMember({"continuous", "sampled"}))
       ->type_name("MODE");
+  std::vector<std::string> integrators;
+  for (Integrator i : kIntegrators) integrators.emplace_back(to_string(i));
+  sub->add_option_function<std::string>(
+         "--integrator", [&overrides](const std::string& name) { overrides.integrator = parse_integrator(name); },
+         "Integrator of the continuous phases (solver.method): CVODE's bdf, adams, adams_fixed_point, or "
+         "ARKODE's explicit Runge-Kutta erk_bogacki_shampine, erk_dormand_prince, erk_verner")
+      ->check(CLI::IsMember(integrators))
+      ->type_name("NAME");
   sub->add_option_function<double>(
          "--end-time", [&overrides](const double& t) { overrides.end_time_s = t; },
          "End time of the simulation [s] (default: the scenario's)")
@@ -101,6 +110,7 @@ MissionConfig load_mission_config(const std::string& path, const ScenarioOverrid
   if (overrides.seed) config.seed = *overrides.seed;
   if (overrides.no_transition) config.controllers.transition.enabled = false;
   if (overrides.semantics) config.semantics = *overrides.semantics;
+  if (overrides.integrator) config.integrator = *overrides.integrator;
   if (overrides.end_time_s) config.end_time_s = *overrides.end_time_s;
   try {
     config.validate();

@@ -26,6 +26,7 @@ struct ScenarioOverrides {
   std::optional<std::uint64_t> seed;
   bool no_transition = false;  ///< controllers.transition.enabled = false
   std::optional<GuardSemantics> semantics;
+  std::optional<Integrator> integrator;
   std::optional<double> end_time_s;
 };
 

@@ -9,7 +9,7 @@ semantics: continuous          # continuous: guards by rootfinding | sampled: ch
 end_time_s: 120
 terminal_dwell_s: 2            # keep simulating this long after Complete or Abort
 output_period_s: 0.01          # trace samples
-solver: {method: adams_fixed_point, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}   # CVODE (adams_fixed_point, adams or bdf)
+solver: {method: erk_dormand_prince, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}   # ARKODE ERK (erk_dormand_prince, erk_bogacki_shampine, erk_verner) or CVODE (adams_fixed_point, adams, bdf)
 
 units:
   female:

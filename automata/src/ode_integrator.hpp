@@ -49,6 +49,7 @@ struct IntegratorSettings {
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-10;
   double max_step_s = 0.0;
+  friend bool operator==(const IntegratorSettings&, const IntegratorSettings&) = default;
 };
 
 /// How a step ended.
@@ -79,6 +80,14 @@ class OdeIntegrator {
   [[nodiscard]] virtual std::vector<int> roots_found() const = 0;
   /// Adds this instance's counters since the last restart to `statistics`.
   virtual void accumulate_statistics(SolverStatistics& statistics) const = 0;
+};
+
+/// An integrator kept between runs (trady::SolverCarry), with the settings it was made with.
+struct SolverCarryState {
+  SundialsContext sundials;  // declared before the integrator: outlives it
+  std::unique_ptr<OdeIntegrator> integrator;
+  IntegratorSettings settings;
+  bool inherited = false;  // handed to a new run: its counters were already reported
 };
 
 /// The integrator `settings.method` names.

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "cvode_integrator.hpp"
 #include "run_text.hpp"
@@ -54,8 +55,21 @@ void check_options(const SimulationOptions& o) {
 class Run {
  public:
   Run(const HybridAutomaton& automaton, const SimulationOptions& options, ExecutionContext& context,
-      const InputTimeline& inputs)
-      : automaton_(automaton), options_(options), c_(context), inputs_(inputs), stepper_(automaton, options, result_) {
+      const InputTimeline& inputs, detail::SolverCarryState* carry)
+      : automaton_(automaton),
+        options_(options),
+        c_(context),
+        inputs_(inputs),
+        stepper_(automaton, options, result_),
+        own_(carry ? nullptr : std::make_unique<detail::SolverCarryState>()),
+        solver_(carry ? *carry : *own_),
+        sundials_(solver_.sundials),
+        integrator_(solver_.integrator) {
+    const detail::IntegratorSettings settings{options_.integrator, options_.relative_tolerance,
+                                              options_.absolute_tolerance, options_.max_step_s};
+    if (integrator_ && !(solver_.settings == settings)) integrator_.reset();
+    solver_.settings = settings;
+    solver_.inherited = integrator_ != nullptr;
     layouts_.resize(automaton.location_count());
     if (options.guard_semantics == GuardSemantics::kContinuous) {
       for (LocationId v = 0; v < automaton.location_count(); ++v) build_layout(v);
@@ -268,18 +282,18 @@ class Run {
 
   void restart_solver(bool shift_near_zero_roots) {
     const Location& loc = automaton_.location(c_.location);
+    // An integrator inherited from the previous run reported its counters there.
+    const bool inherited = std::exchange(solver_.inherited, false);
     if (integrator_ && integrator_->dimension() == loc.dimension) {
-      integrator_->accumulate_statistics(result_.statistics);
+      if (!inherited) integrator_->accumulate_statistics(result_.statistics);
       ++result_.statistics.reinitializations;
     } else {
       if (integrator_) {
-        integrator_->accumulate_statistics(result_.statistics);
+        if (!inherited) integrator_->accumulate_statistics(result_.statistics);
         ++result_.statistics.solver_rebuilds;
       }
       integrator_.reset();
-      const detail::IntegratorSettings settings{options_.integrator, options_.relative_tolerance,
-                                                options_.absolute_tolerance, options_.max_step_s};
-      integrator_ = detail::make_integrator(sundials_, loc.dimension, settings);
+      integrator_ = detail::make_integrator(sundials_, loc.dimension, solver_.settings);
     }
     const RootLayout& layout = layouts_[c_.location];
     // After a jump, a root function that sits within root_hysteresis of zero is shifted to read
@@ -320,8 +334,10 @@ class Run {
   DueAtInstant due_;       // reused at every instant
   double end_time_ = 0.0;  // options_.end_time_s, or earlier once a terminal location is entered
 
-  detail::SundialsContext sundials_;  // declared before the integrator: outlives it
-  std::unique_ptr<detail::OdeIntegrator> integrator_;
+  std::unique_ptr<detail::SolverCarryState> own_;  // without a carry: this run's own
+  detail::SolverCarryState& solver_;
+  detail::SundialsContext& sundials_;
+  std::unique_ptr<detail::OdeIntegrator>& integrator_;
   std::vector<double> offsets_;  // per root function, see restart_solver
 
   double output_origin_ = 0.0;
@@ -349,8 +365,19 @@ SimulationResult Simulator::run(const InputTimeline& inputs) const {
 
 SimulationResult Simulator::run(ExecutionContext& context, const InputTimeline& inputs) const {
   check_timeline(automaton_.declarations(), inputs);
-  Run run(automaton_, options_, context, inputs);
+  Run run(automaton_, options_, context, inputs, nullptr);
   return run.execute();
 }
+
+SimulationResult Simulator::run(ExecutionContext& context, const InputTimeline& inputs, SolverCarry& carry) const {
+  check_timeline(automaton_.declarations(), inputs);
+  Run run(automaton_, options_, context, inputs, &carry.state());
+  return run.execute();
+}
+
+SolverCarry::SolverCarry() : state_(std::make_unique<detail::SolverCarryState>()) {}
+SolverCarry::~SolverCarry() = default;
+SolverCarry::SolverCarry(SolverCarry&&) noexcept = default;
+SolverCarry& SolverCarry::operator=(SolverCarry&&) noexcept = default;
 
 }  // namespace trady

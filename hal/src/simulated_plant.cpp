@@ -160,7 +160,7 @@ bool SimulatedPlant::advance_to(double time_s, std::string& error) noexcept {
     SimulationOptions options = options_;
     options.end_time_s = time_s;
     ExecutionContext next = context_;
-    const SimulationResult result = Simulator(*automaton_, options).run(next, timeline_);
+    const SimulationResult result = Simulator(*automaton_, options).run(next, timeline_, carry_);
     if (result.status != RunStatus::kCompleted) {
       error = "plant simulation stopped at t = " + std::to_string(result.final_time_s) + ": " + result.message;
       return false;

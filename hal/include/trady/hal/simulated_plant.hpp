@@ -18,6 +18,7 @@
 #include "trady/automata/execution_context.hpp"
 #include "trady/automata/hybrid_automaton.hpp"
 #include "trady/automata/simulation_options.hpp"
+#include "trady/automata/simulator.hpp"
 #include "trady/hal/simulated_world.hpp"
 #include "trady/hal/state_source.hpp"
 #include "trady/robot/mission.hpp"
@@ -77,6 +78,7 @@ class SimulatedPlant final : public SimulatedWorld {
   SimulationOptions options_;
   InputTimeline timeline_;  ///< the scenario's inputs (the plant acts on its pushes)
   ExecutionContext context_;
+  SolverCarry carry_;       // the plant integrates in control-period segments with one integrator
   bool following_ = false;  ///< follow_automaton() was called: the plant's clocks are the FSM's
   mutable std::mutex mutex_;
 };

@@ -191,9 +191,11 @@ struct MissionConfig {
   double end_time_s = 120.0;
   double terminal_dwell_s = 2.0;  ///< keep simulating this long after Complete or Abort [s] (≥ 0)
   double output_period_s = 0.01;  ///< trace sample period [s] (> 0)
-  /// CVODE's method. The 200 Hz controller restarts the solver every 5 ms, so steps are short and
-  /// the fixed-point Adams method, with no Jacobian, is about 5× faster than BDF here (bench_mission).
-  Integrator integrator = Integrator::kAdamsFixedPoint;
+  /// The integrator. The 200 Hz controller changes the right-hand side every 5 ms: a multistep
+  /// method restarts at order 1 at every tick, a one-step method keeps its step size. ARKODE's
+  /// Dormand–Prince 5(4) is about 4× faster than CVODE's fixed-point Adams here, and closer to a
+  /// BDF reference at rtol 1e-10 (docs/performance.md).
+  Integrator integrator = Integrator::kErkDormandPrince;
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
 
