@@ -514,3 +514,69 @@ TEST(Simulator, TwoGuardsCrossingWithinRoundingInDifferentReturnsEarnAWarning) {
 
 }  // namespace
 }  // namespace trady
+
+namespace trady {
+namespace {
+
+// A sampled controller on a nonlinear plant (ẋ = u − x³, u ← 1 − x every 0.05 s), with ARKODE's
+// Dormand–Prince: run in segments of one sample period with one SolverCarry, it takes the steps of
+// one run bit for bit; without a carry each segment starts a fresh integrator and the steps differ.
+HybridAutomaton controlled_cubic() {
+  AutomatonBuilder b("controlled_cubic");
+  b.location("a").states({"x"}).flow(
+      [](double, ConstStateRef x, ConstStateRef u, StateRef xdot) { xdot[0] = u[0] - x[0] * x[0] * x[0]; });
+  b.discrete({"u"}, StateVector::Zero(1));
+  b.every("control", 0.05, [](double, LocationId, StateRef x, StateRef u) { u[0] = 1.0 - x[0]; });
+  b.initial("a", StateVector::Constant(1, 2.0));
+  return b.build();
+}
+
+SimulationOptions erk_options(double end_s) {
+  SimulationOptions o;
+  o.integrator = Integrator::kErkDormandPrince;
+  o.relative_tolerance = 1e-6;
+  o.absolute_tolerance = 1e-9;
+  o.end_time_s = end_s;
+  o.output_period_s = 0.0;
+  return o;
+}
+
+TEST(SolverCarry, SegmentsWithOneCarryTakeTheStepsOfOneRun) {
+  const HybridAutomaton h = controlled_cubic();
+  ExecutionContext whole = ExecutionContext::initial(h);
+  const SimulationResult one = Simulator(h, erk_options(2.0)).run(whole);
+  ASSERT_EQ(one.status, RunStatus::kCompleted) << one.message;
+
+  ExecutionContext carried = ExecutionContext::initial(h);
+  ExecutionContext fresh = ExecutionContext::initial(h);
+  SolverCarry carry;
+  long carried_steps = 0;
+  for (int k = 1; k <= 40; ++k) {
+    const SimulationOptions o = erk_options(0.05 * k);
+    const SimulationResult a = Simulator(h, o).run(carried, {}, carry);
+    const SimulationResult b = Simulator(h, o).run(fresh);
+    ASSERT_EQ(a.status, RunStatus::kCompleted) << a.message;
+    ASSERT_EQ(b.status, RunStatus::kCompleted) << b.message;
+    carried_steps += a.statistics.steps;
+  }
+  EXPECT_EQ(carried.state[0], whole.state[0]) << "carried " << carried.state[0] << ", one run " << whole.state[0];
+  EXPECT_EQ(carried.discrete[0], whole.discrete[0]);
+  EXPECT_EQ(carried_steps, one.statistics.steps);  // each step counted once, in the segment that took it
+  EXPECT_NE(fresh.state[0], whole.state[0]) << "a fresh integrator per segment should take other steps";
+  EXPECT_NEAR(fresh.state[0], whole.state[0], 1e-5);
+}
+
+TEST(SolverCarry, ACarryOfAnotherIntegratorIsDiscarded) {
+  const HybridAutomaton h = controlled_cubic();
+  ExecutionContext c = ExecutionContext::initial(h);
+  SolverCarry carry;
+  ASSERT_EQ(Simulator(h, erk_options(0.5)).run(c, {}, carry).status, RunStatus::kCompleted);
+  SimulationOptions bdf = erk_options(1.0);
+  bdf.integrator = Integrator::kBdf;
+  const SimulationResult r = Simulator(h, bdf).run(c, {}, carry);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GT(r.statistics.jacobian_evaluations + r.statistics.nonlinear_iterations, 0);  // CVODE BDF ran
+}
+
+}  // namespace
+}  // namespace trady
