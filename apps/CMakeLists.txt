@@ -6,6 +6,7 @@ add_executable(trady
   experiment_command.cpp
   graph_command.cpp
   mission_outputs.cpp
+  gnuplot_text.cpp
   mission_plots.cpp
   rotors_command.cpp
   scenario_command.cpp

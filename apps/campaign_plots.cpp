@@ -24,13 +24,6 @@ constexpr const char* kSuccessVsDownwash = "success_vs_downwash";
 constexpr const char* kDockingTimes = "docking_times";
 constexpr const char* kWorstCaseTrace = "worst_case_trace";
 
-// A single-quoted gnuplot string: no escapes inside, a quote doubled.
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 // The preamble of every script here: both formats at `size` ("width,height" in pixels), CSV input
 // with headers. "nan" cells are read as NaN (not declared missing), so a line breaks there.
 std::string preamble(const std::string& what, const std::string& script, const std::string& size) {
@@ -47,8 +40,8 @@ std::string preamble(const std::string& what, const std::string& script, const s
 // One figure in both formats: `body` runs once per format, after the terminal and output are set.
 void figure(std::ostream& gp, const std::string& name, const std::string& settings, const std::string& body) {
   gp << "\n# --- " << name << "\nreset\n@common\n" << settings;
-  gp << "do for [format in formats] {\n  eval terminal(format)\n  set output " << quoted(std::string(name) + ".")
-     << ".format\n";
+  gp << "do for [format in formats] {\n  eval terminal(format)\n  set output "
+     << gnuplot_string(std::string(name) + ".") << ".format\n";
   std::istringstream lines(body);
   for (std::string line; std::getline(lines, line);) gp << "  " << line << '\n';
   gp << "  set output\n}\n";
@@ -117,7 +110,7 @@ PlotOutcome run_gnuplot(const fs::path& dir, const std::string& script_name, con
 std::string success_axes(const CampaignReport& r, const std::string& xlabel, const UniformRange& range) {
   const double pad = std::max(0.05, 0.04 * (range.hi - range.lo));
   std::ostringstream s;
-  s << "set xlabel " << quoted(xlabel) << "\nset ylabel \"assembly success (probe captured)\"\n"
+  s << "set xlabel " << gnuplot_string(xlabel) << "\nset ylabel \"assembly success (probe captured)\"\n"
     << "set xrange [" << format_number(range.lo - pad) << ":" << format_number(range.hi + pad) << "]\n"
     << "set yrange [0:1.08]\nset ytics 0.1\nset key outside right top\n"
     << "overall = " << format_number(r.assembly.rate())
@@ -146,12 +139,6 @@ std::string shade_windows(const SpecificationTrace& t) {
 
 }  // namespace
 
-std::string shell_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::vector<std::string> write_campaign_tables(const std::string& directory, const CampaignReport& report) {
   const fs::path dir(directory);
   std::vector<std::string> written;
@@ -175,9 +162,9 @@ std::vector<std::string> write_campaign_tables(const std::string& directory, con
 std::string campaign_plot_script(const CampaignReport& r) {
   std::ostringstream gp;
   gp << preamble(
-      "Figures of the Monte Carlo campaign of '" + r.scenario + "' (" + std::to_string(r.runs) + " runs, seed " +
-          std::to_string(r.seed) + "), written by `trady verify`.\n# Data: " + kSuccessByGustCsv + ", " +
-          kSuccessByNoiseCsv + ", " + kSuccessByDownwashCsv + " (columns " +
+      "Figures of the Monte Carlo campaign of '" + gnuplot_comment(r.scenario) + "' (" + std::to_string(r.runs) +
+          " runs, seed " + std::to_string(r.seed) + "), written by `trady verify`.\n# Data: " + kSuccessByGustCsv +
+          ", " + kSuccessByNoiseCsv + ", " + kSuccessByDownwashCsv + " (columns " +
           "bin_lo, bin_hi, bin_centre, runs, captured, rate, wilson_lower, wilson_upper, …), " + kDockingTimesCsv,
       kCampaignPlotScript, "900,500");
   // Columns of the success tables: 1 bin_lo, 2 bin_hi, 3 bin_centre, 4 runs, 5 captured, 6 rate,
@@ -200,7 +187,7 @@ std::string campaign_plot_script(const CampaignReport& r) {
     }
     body << "     " << reference_lines << "\n";
     figure(gp, kSuccessVsNoise,
-           "set title " + quoted(campaign_title(r, "success vs gust and noise level")) + "\n" +
+           "set title " + gnuplot_string(campaign_title(r, "success vs gust and noise level")) + "\n" +
                success_axes(r, "drawn scale (× the scenario's gust σ / sensor noise)", range),
            body.str());
   }
@@ -213,7 +200,7 @@ std::string campaign_plot_script(const CampaignReport& r) {
             "notitle, \\\n"
          << "     " << reference_lines << "\n";
     figure(gp, kSuccessVsDownwash,
-           "set title " + quoted(campaign_title(r, "success vs downwash strength")) + "\n" +
+           "set title " + gnuplot_string(campaign_title(r, "success vs downwash strength")) + "\n" +
                success_axes(r, "drawn downwash gain scale (× the scenario's gain_n)", downwash->range),
            body.str());
   }
@@ -234,8 +221,8 @@ std::string campaign_plot_script(const CampaignReport& r) {
              << (tallest <= 10 ? "set ytics 1\n" : "")
              << "set xlabel \"docking time, assemble command → capture [s]\"\n"
              << "set ylabel \"runs\"\nset title "
-             << quoted(std::to_string(r.docking_time_s.count) + " captured runs of " + std::to_string(r.runs) +
-                       "; dashed lines: the paper's 3–15 s")
+             << gnuplot_string(std::to_string(r.docking_time_s.count) + " captured runs of " + std::to_string(r.runs) +
+                               "; dashed lines: the paper's 3–15 s")
              << "\nset arrow 1 from " << format_number(kPaperDockingMin_s) << ", graph 0 to "
              << format_number(kPaperDockingMin_s) << ", graph 1 nohead dt 2 lw 2 lc rgb 'gray30'\nset arrow 2 from "
              << format_number(kPaperDockingMax_s) << ", graph 0 to " << format_number(kPaperDockingMax_s)
@@ -291,7 +278,7 @@ PlotOutcome render_worst_case_plot(const std::string& directory, const Specifica
   std::ostringstream settings;
   settings << "limit = " << format_number(t.limit) << "\nchecked(v, c) = c > 0 ? v : NaN\n";
   std::ostringstream body;
-  body << "set multiplot layout 2,1 title " << quoted(title) << "\n"
+  body << "set multiplot layout 2,1 title " << gnuplot_string(title) << "\n"
        << shade_windows(t) << "set key outside right top\n"
        << "set xlabel \"time [s]\"\nset rmargin at screen 0.74\n";
   if (!t.time_s.empty())

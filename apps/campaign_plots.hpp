@@ -7,14 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "gnuplot_text.hpp"
 #include "mission_plots.hpp"
 #include "trady/verification/campaign_report.hpp"
 #include "trady/verification/falsification.hpp"
 
 namespace trady::cli {
-
-/// `text` as one single-quoted word for /bin/sh (for running gnuplot, and for printed commands).
-std::string shell_quoted(const std::string& text);
 
 /// The data tables of a campaign's figures (written whether or not the figures are drawn).
 inline constexpr const char* kSuccessByGustCsv = "success_by_gust.csv";

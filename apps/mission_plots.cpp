@@ -1,5 +1,7 @@
 #include "mission_plots.hpp"
 
+#include "gnuplot_text.hpp"
+
 #include <unistd.h>
 
 #include <sys/wait.h>
@@ -25,23 +27,6 @@ std::string fixed(double value, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
   return buffer;
-}
-
-// A double-quoted gnuplot string literal.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + '"';
-}
-
-// A single-quoted word for /bin/sh.
-std::string shell_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // trace.csv is time_s, location, then the table's columns after time_s: gnuplot's (1-based) index
@@ -107,7 +92,8 @@ void figure(std::ostream& gp, const std::string& name, const std::string& commen
             const std::string& body) {
   gp << "\n# --- " << name << ": " << comment << "\n";
   gp << "reset\n@common\n" << settings;
-  gp << "do for [format in formats] {\n  eval terminal(format)\n  set output " << quoted(name + ".") << ".format\n";
+  gp << "do for [format in formats] {\n  eval terminal(format)\n  set output " << gnuplot_string(name + ".")
+     << ".format\n";
   std::istringstream lines(body);
   for (std::string line; std::getline(lines, line);) gp << "  " << line << '\n';
   gp << "  set output\n}\n";
@@ -158,15 +144,15 @@ std::string mission_plot_script(const MissionTable& table, const MissionSummary&
     const std::size_t columns = std::min<std::size_t>(2, panels);
     const std::size_t rows = (panels + columns - 1) / columns;
     body << "set multiplot layout " << rows << "," << columns << " title "
-         << quoted("desired rotor thrusts (before saturation) — " + summary.name) << "\n";
+         << gnuplot_string("desired rotor thrusts (before saturation) — " + summary.name) << "\n";
     for (std::size_t p = 0; p < panels; ++p) {
       if (summary.switches.empty()) {
         body << "set title \"whole run (no controller switch)\"\nset xrange [*:*]\nunset arrow\n";
       } else {
         const SwitchSummary& w = summary.switches[p];
         body << "set title "
-             << quoted(switch_name(w) + " switch at " + fixed(w.time_s, 2) + " s: Σλ " + fixed(w.total_before_n, 1) +
-                       " → " + fixed(w.total_new_applied_n, 1) + " N")
+             << gnuplot_string(switch_name(w) + " switch at " + fixed(w.time_s, 2) + " s: Σλ " +
+                               fixed(w.total_before_n, 1) + " → " + fixed(w.total_new_applied_n, 1) + " N")
              << "\nset xrange [" << fixed(w.time_s - kSwitchWindow_s, 3) << ":" << fixed(w.time_s + kSwitchWindow_s, 3)
              << "]\nunset arrow\nset arrow from " << fixed(w.time_s, 4) << ", graph 0 to " << fixed(w.time_s, 4)
              << ", graph 1 nohead dt 2 lw 1.5 lc rgb 'gray30'\n";
@@ -189,12 +175,12 @@ std::string mission_plot_script(const MissionTable& table, const MissionSummary&
   // Altitude error of each unit, with the switches marked.
   {
     std::ostringstream settings;
-    settings << "set title " << quoted("altitude error (z − z_start) — " + summary.name)
+    settings << "set title " << gnuplot_string("altitude error (z − z_start) — " + summary.name)
              << "\nset xlabel \"time [s]\"\nset ylabel \"altitude error [m]\"\n";
     for (const SwitchSummary& w : summary.switches) {
       settings << "set arrow from " << fixed(w.time_s, 4) << ", graph 0 to " << fixed(w.time_s, 4)
                << ", graph 1 nohead dt 2 lc rgb 'gray30'\n"
-               << "set label " << quoted(switch_name(w)) << " at " << fixed(w.time_s, 4)
+               << "set label " << gnuplot_string(switch_name(w)) << " at " << fixed(w.time_s, 4)
                << ", graph 0.97 rotate by 90 right offset 1,0 font ',9'\n";
     }
     std::ostringstream body;
@@ -210,8 +196,8 @@ std::string mission_plot_script(const MissionTable& table, const MissionSummary&
     const auto path_figure = [&](const std::string& name, const std::string& view, const std::string& vertical, int fv,
                                  int mv, const Range& v) {
       std::ostringstream settings;
-      settings << "set title " << quoted("paths, " + view + " — " + summary.name) << "\nset xlabel \"x [m]\"\n"
-               << "set ylabel " << quoted(vertical + " [m]") << '\n'
+      settings << "set title " << gnuplot_string("paths, " + view + " — " + summary.name) << "\nset xlabel \"x [m]\"\n"
+               << "set ylabel " << gnuplot_string(vertical + " [m]") << '\n'
                << equal_scale_ranges(x, v, 1000.0, 580.0);
       std::ostringstream body;
       body << "plot 'trace.csv' using " << fx << ":" << fv << " with lines lw 1.5 lc 1 title \"female\", \\\n"
@@ -228,8 +214,8 @@ std::string mission_plot_script(const MissionTable& table, const MissionSummary&
   {
     std::ostringstream settings;
     settings << "set title "
-             << quoted("robustness of #1 (alignment) and #2 (docking), clipped to ±" + fixed(kRobustnessClip, 0) +
-                       " — " + summary.name)
+             << gnuplot_string("robustness of #1 (alignment) and #2 (docking), clipped to ±" +
+                               fixed(kRobustnessClip, 0) + " — " + summary.name)
              << "\nset xlabel \"time [s]\"\nset ylabel \"robustness (> 0: condition holds)\"\n"
              << "set yrange [" << -kRobustnessClip - 0.1 << ":" << kRobustnessClip + 0.1 << "]\n"
              << "set key outside right bottom\n";
@@ -242,7 +228,7 @@ std::string mission_plot_script(const MissionTable& table, const MissionSummary&
                << fixed(v.leave_s, 4) << ", graph 1 fc rgb '" << location_colour(v.location)
                << "' fs solid 1.0 noborder behind\n";
       if (v.enter_s - last_label >= 0.018 * span) {
-        settings << "set label " << quoted(v.location) << " at " << fixed(v.enter_s, 4)
+        settings << "set label " << gnuplot_string(v.location) << " at " << fixed(v.enter_s, 4)
                  << ", graph 0.98 rotate by 90 right offset 1,0 font ',8' tc rgb 'gray20'\n";
         last_label = v.enter_s;
       }

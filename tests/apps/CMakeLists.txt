@@ -94,6 +94,12 @@ trady_add_cli_test(scenario_check_negative_mass ARGS scenario|check|${bad_scenar
                    REGEX "trady: error: [^\n]*negative_mass\\.yaml:5:[0-9]+: units\\.male\\.mass_kg: ")
 trady_add_cli_test(scenario_check_wide_tolerance ARGS scenario|check|${bad_scenarios}/wide_tolerance.yaml EXIT 2
                    REGEX "trady: error: [^\n]*wide_tolerance\\.yaml:[45]:[0-9]+: tolerances\\.[a-z_.]+: ")
+# A name reaches gnuplot scripts, CSV and JSON: control characters and invalid UTF-8 are refused
+# at the name's line, before anything runs.
+trady_add_cli_test(scenario_check_name_with_newline ARGS scenario|check|${bad_scenarios}/name_with_newline.yaml EXIT 2
+                   REGEX "trady: error: [^\n]*name_with_newline\\.yaml:2:[0-9]+: name: holds the control character U\\+000A")
+trady_add_cli_test(scenario_check_name_not_utf8 ARGS scenario|check|${bad_scenarios}/name_not_utf8.yaml EXIT 2
+                   REGEX "trady: error: [^\n]*name_not_utf8\\.yaml:2:[0-9]+: name: is not valid UTF-8")
 set(missing_scenario ${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/missing.yaml)
 trady_add_cli_test(scenario_check_missing_file ARGS scenario|check|${missing_scenario} EXIT 2
                    REGEX "trady: error: [^\n]*no_such_dir/missing\\.yaml")

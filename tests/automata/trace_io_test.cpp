@@ -8,6 +8,7 @@
 
 #include "trady/automata/builder.hpp"
 #include "trady/automata/simulator.hpp"
+#include "trady/automata/text_format.hpp"
 #include "trady/automata/trace_io.hpp"
 
 namespace trady {
@@ -33,6 +34,21 @@ SimulationResult run(const HybridAutomaton& h) {
 }
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(TextFormat, NamesMustBePrintableUtf8OfBoundedLength) {
+  EXPECT_EQ(printable_name_problem("paper_default"), "");
+  EXPECT_EQ(printable_name_problem("Docking — 0.5 m/s, café"), "");  // multi-byte UTF-8 is fine
+  EXPECT_NE(printable_name_problem("a\nsystem \"rm\""), "");
+  EXPECT_NE(printable_name_problem("tab\there").find("U+0009"), std::string::npos);
+  EXPECT_NE(printable_name_problem("del\x7f").find("U+007F"), std::string::npos);
+  EXPECT_NE(printable_name_problem("c1\xc2\x85").find("U+0085"), std::string::npos);   // NEL, a C1 line break
+  EXPECT_NE(printable_name_problem("caf\xe9").find("byte 3"), std::string::npos);      // Latin-1
+  EXPECT_NE(printable_name_problem("\xc0\xaf").find("UTF-8"), std::string::npos);      // overlong '/'
+  EXPECT_NE(printable_name_problem("\xed\xa0\x80").find("UTF-8"), std::string::npos);  // a surrogate
+  EXPECT_NE(printable_name_problem("\xe2\x82").find("UTF-8"), std::string::npos);      // truncated
+  EXPECT_NE(printable_name_problem(std::string(201, 'a')).find("201 bytes"), std::string::npos);
+  EXPECT_EQ(printable_name_problem(std::string(200, 'a')), "");
+}
 
 TEST(TraceIo, TraceCsvHasOneRowPerSampleAndPadsNarrowLocations) {
   const HybridAutomaton h = merging_like();

@@ -1,5 +1,7 @@
 #include "trady/robot/mission_config.hpp"
 
+#include "trady/automata/text_format.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <charconv>
@@ -262,6 +264,7 @@ MissionConfig MissionConfig::paper_default() {
 
 void MissionConfig::validate() const {
   if (name.empty()) fail("name", "must not be empty; give the scenario a name");
+  if (const std::string problem = printable_name_problem(name); !problem.empty()) fail("name", problem);
   if (semantics != GuardSemantics::kContinuous && semantics != GuardSemantics::kSampled) {
     fail("semantics", "must be continuous or sampled");
   }

@@ -1,0 +1,2 @@
+# A name that is not UTF-8 (a lone Latin-1 byte).
+name: "café"
