@@ -13,6 +13,7 @@ trady_add_library(automata
     src/names.cpp
     src/simulator.cpp
     src/state_layout.cpp
+    src/sundials_callbacks.cpp
     src/text_format.cpp
     src/trace.cpp
     src/trace_io.cpp

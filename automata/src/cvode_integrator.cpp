@@ -8,8 +8,8 @@ namespace trady::detail {
 
 void check_cvode(int flag, const char* call) {
   if (flag >= 0) return;
-  const char* name = CVodeGetReturnFlagName(flag);
-  std::string text = std::string(call) + " failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")";
+  const std::string text = std::string(call) + " failed with code " + std::to_string(flag) + " (" +
+                           take_flag_name(CVodeGetReturnFlagName(flag)) + ")";
   throw SolverError(text);
 }
 
@@ -22,7 +22,9 @@ SundialsContext::SundialsContext() {
 SundialsContext::~SundialsContext() { SUNContext_Free(&context_); }
 
 CvodeIntegrator::CvodeIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings)
-    : dimension_(dimension), storage_(StateVector::Zero(dimension)), dense_storage_(StateVector::Zero(dimension)) {
+    : SundialsCallbacks(dimension),
+      storage_(StateVector::Zero(dimension)),
+      dense_storage_(StateVector::Zero(dimension)) {
   if (dimension <= 0) throw std::invalid_argument("CvodeIntegrator: dimension must be positive");
   SUNContext ctx = context.get();
   y_.reset(N_VMake_Serial(dimension, storage_.data(), ctx));
@@ -30,9 +32,11 @@ CvodeIntegrator::CvodeIntegrator(const SundialsContext& context, int dimension, 
   if (!y_ || !dense_) throw std::runtime_error("N_VMake_Serial failed");
   memory_.reset(CVodeCreate(settings.method == Integrator::kBdf ? CV_BDF : CV_ADAMS, ctx));
   if (!memory_) throw std::runtime_error("CVodeCreate failed");
-  check_cvode(CVodeSetErrHandlerFn(memory_.get(), &CvodeIntegrator::error_handler, this), "CVodeSetErrHandlerFn");
+  check_cvode(
+      CVodeSetErrHandlerFn(memory_.get(), &CvodeIntegrator::error_handler, static_cast<SundialsCallbacks*>(this)),
+      "CVodeSetErrHandlerFn");
   check_cvode(CVodeInit(memory_.get(), &CvodeIntegrator::rhs_trampoline, 0.0, y_.get()), "CVodeInit");
-  check_cvode(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
+  check_cvode(CVodeSetUserData(memory_.get(), static_cast<SundialsCallbacks*>(this)), "CVodeSetUserData");
   check_cvode(CVodeSStolerances(memory_.get(), settings.relative_tolerance, settings.absolute_tolerance),
               "CVodeSStolerances");
   if (settings.method == Integrator::kAdamsFixedPoint) {
@@ -90,15 +94,10 @@ void CvodeIntegrator::restart(double t0, ConstStateRef x0, RhsCallback rhs, Root
 
 StepResult CvodeIntegrator::step(double stop_time, double& t_reached) {
   check_cvode(CVodeSetStopTime(memory_.get(), stop_time), "CVodeSetStopTime");
-  pending_exception_ = nullptr;
-  last_error_.clear();
+  clear_pending();
   const int flag = CVode(memory_.get(), stop_time, y_.get(), &t_reached, CV_ONE_STEP);
-  if (pending_exception_) std::rethrow_exception(std::exchange(pending_exception_, nullptr));
-  if (flag < 0) {
-    const char* name = CVodeGetReturnFlagName(flag);
-    throw SolverError("CVode failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")" +
-                      (last_error_.empty() ? "" : ": " + last_error_));
-  }
+  rethrow_pending();
+  if (flag < 0) throw SolverError(failure("CVode", flag, take_flag_name(CVodeGetReturnFlagName(flag))));
   return flag == CV_ROOT_RETURN    ? StepResult::kRoot
          : flag == CV_TSTOP_RETURN ? StepResult::kStopTime
                                    : StepResult::kStep;
@@ -128,38 +127,6 @@ void CvodeIntegrator::accumulate_statistics(SolverStatistics& s) const {
   if (CVodeGetNumErrTestFails(mem, &value) >= 0) s.error_test_failures += value;
   if (CVodeGetNumNonlinSolvIters(mem, &value) >= 0) s.nonlinear_iterations += value;
   if (CVodeGetNumNonlinSolvConvFails(mem, &value) >= 0) s.nonlinear_convergence_failures += value;
-}
-
-int CvodeIntegrator::rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* self = static_cast<CvodeIntegrator*>(user_data);
-  try {
-    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
-    Eigen::Map<Eigen::VectorXd> xdot(N_VGetArrayPointer(ydot), self->dimension_);
-    self->rhs_(t, x, xdot);
-    return 0;
-  } catch (...) {
-    self->pending_exception_ = std::current_exception();
-    return -1;
-  }
-}
-
-int CvodeIntegrator::root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
-  auto* self = static_cast<CvodeIntegrator*>(user_data);
-  try {
-    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
-    self->roots_(t, x, std::span<double>(gout, static_cast<std::size_t>(self->root_count_)));
-    return 0;
-  } catch (...) {
-    self->pending_exception_ = std::current_exception();
-    return -1;
-  }
-}
-
-void CvodeIntegrator::error_handler(int, const char* module, const char* function, char* message, void* user_data) {
-  // Keep CVODE's message for the exception instead of printing it (only apps/ prints).
-  auto* self = static_cast<CvodeIntegrator*>(user_data);
-  self->last_error_ =
-      std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (message ? message : "");
 }
 
 }  // namespace trady::detail

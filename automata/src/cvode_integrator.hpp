@@ -22,6 +22,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "ode_integrator.hpp"
+#include "sundials_callbacks.hpp"
 
 namespace trady::detail {
 
@@ -29,7 +30,7 @@ namespace trady::detail {
 void check_cvode(int flag, const char* call);
 
 /// One CVODE instance for a fixed state dimension.
-class CvodeIntegrator final : public OdeIntegrator {
+class CvodeIntegrator final : public OdeIntegrator, private SundialsCallbacks {
  public:
   CvodeIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings);
   ~CvodeIntegrator() override;
@@ -51,10 +52,6 @@ class CvodeIntegrator final : public OdeIntegrator {
   void accumulate_statistics(SolverStatistics& statistics) const override;
 
  private:
-  static int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
-  static int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data);
-  static void error_handler(int code, const char* module, const char* function, char* message, void* user_data);
-
   struct NVectorDeleter {
     void operator()(N_Vector v) const { N_VDestroy(v); }
   };
@@ -71,9 +68,7 @@ class CvodeIntegrator final : public OdeIntegrator {
     void operator()(void* mem) const { CVodeFree(&mem); }
   };
 
-  int dimension_;
   bool initialized_ = false;
-  int root_count_ = 0;
   std::vector<int> directions_;  // the root directions CVODE was last given
   StateVector storage_;          // owned here, wrapped by N_VMake_Serial so SUNDIALS never frees it
   std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> y_;
@@ -83,10 +78,6 @@ class CvodeIntegrator final : public OdeIntegrator {
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter> linear_solver_;
   std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter> nonlinear_solver_;
   std::unique_ptr<void, CvodeDeleter> memory_;
-  RhsCallback rhs_;
-  RootCallback roots_;
-  std::exception_ptr pending_exception_;
-  std::string last_error_;
 };
 
 }  // namespace trady::detail

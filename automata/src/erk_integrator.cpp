@@ -9,11 +9,8 @@ namespace {
 
 void check_arkode(int flag, const char* call) {
   if (flag >= 0) return;
-  const char* name = ERKStepGetReturnFlagName(flag);
-  std::string text = std::string(call) + " failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")";
-  // ERKStepGetReturnFlagName returns a malloc'ed string.
-  std::free(const_cast<char*>(name));
-  throw SolverError(text);
+  throw SolverError(std::string(call) + " failed with code " + std::to_string(flag) + " (" +
+                    take_flag_name(ERKStepGetReturnFlagName(flag)) + ")");
 }
 
 ARKODE_ERKTableID table_of(Integrator method) {
@@ -32,7 +29,9 @@ ARKODE_ERKTableID table_of(Integrator method) {
 }  // namespace
 
 ErkIntegrator::ErkIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings)
-    : dimension_(dimension), storage_(StateVector::Zero(dimension)), dense_storage_(StateVector::Zero(dimension)) {
+    : SundialsCallbacks(dimension),
+      storage_(StateVector::Zero(dimension)),
+      dense_storage_(StateVector::Zero(dimension)) {
   if (dimension <= 0) throw std::invalid_argument("ErkIntegrator: dimension must be positive");
   const ARKODE_ERKTableID table = table_of(settings.method);
   SUNContext ctx = context.get();
@@ -42,8 +41,9 @@ ErkIntegrator::ErkIntegrator(const SundialsContext& context, int dimension, cons
   memory_.reset(ERKStepCreate(&ErkIntegrator::rhs_trampoline, 0.0, y_.get(), ctx));
   if (!memory_) throw std::runtime_error("ERKStepCreate failed");
   void* mem = memory_.get();
-  check_arkode(ERKStepSetErrHandlerFn(mem, &ErkIntegrator::error_handler, this), "ERKStepSetErrHandlerFn");
-  check_arkode(ERKStepSetUserData(mem, this), "ERKStepSetUserData");
+  check_arkode(ERKStepSetErrHandlerFn(mem, &ErkIntegrator::error_handler, static_cast<SundialsCallbacks*>(this)),
+               "ERKStepSetErrHandlerFn");
+  check_arkode(ERKStepSetUserData(mem, static_cast<SundialsCallbacks*>(this)), "ERKStepSetUserData");
   check_arkode(ERKStepSetTableNum(mem, table), "ERKStepSetTableNum");
   check_arkode(ERKStepSStolerances(mem, settings.relative_tolerance, settings.absolute_tolerance),
                "ERKStepSStolerances");
@@ -99,17 +99,10 @@ void ErkIntegrator::restart(double t0, ConstStateRef x0, RhsCallback rhs, RootCa
 StepResult ErkIntegrator::step(double stop_time, double& t_reached) {
   void* mem = memory_.get();
   check_arkode(ERKStepSetStopTime(mem, stop_time), "ERKStepSetStopTime");
-  pending_exception_ = nullptr;
-  last_error_.clear();
+  clear_pending();
   const int flag = ERKStepEvolve(mem, stop_time, y_.get(), &t_reached, ARK_ONE_STEP);
-  if (pending_exception_) std::rethrow_exception(std::exchange(pending_exception_, nullptr));
-  if (flag < 0) {
-    char* name = ERKStepGetReturnFlagName(flag);
-    std::string text = "ERKStepEvolve failed with code " + std::to_string(flag) + " (" + (name ? name : "?") + ")" +
-                       (last_error_.empty() ? "" : ": " + last_error_);
-    std::free(name);
-    throw SolverError(text);
-  }
+  rethrow_pending();
+  if (flag < 0) throw SolverError(failure("ERKStepEvolve", flag, take_flag_name(ERKStepGetReturnFlagName(flag))));
   return flag == ARK_ROOT_RETURN    ? StepResult::kRoot
          : flag == ARK_TSTOP_RETURN ? StepResult::kStopTime
                                     : StepResult::kStep;
@@ -134,38 +127,6 @@ void ErkIntegrator::accumulate_statistics(SolverStatistics& s) const {
   s.rhs_evaluations += now.rhs_evaluations - baseline_.rhs_evaluations;
   s.root_evaluations += now.root_evaluations - baseline_.root_evaluations;
   s.error_test_failures += now.error_test_failures - baseline_.error_test_failures;
-}
-
-int ErkIntegrator::rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* self = static_cast<ErkIntegrator*>(user_data);
-  try {
-    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
-    Eigen::Map<Eigen::VectorXd> xdot(N_VGetArrayPointer(ydot), self->dimension_);
-    self->rhs_(t, x, xdot);
-    return 0;
-  } catch (...) {
-    self->pending_exception_ = std::current_exception();
-    return -1;
-  }
-}
-
-int ErkIntegrator::root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
-  auto* self = static_cast<ErkIntegrator*>(user_data);
-  try {
-    Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(y), self->dimension_);
-    ++self->root_calls_;
-    self->roots_(t, x, std::span<double>(gout, static_cast<std::size_t>(self->root_count_)));
-    return 0;
-  } catch (...) {
-    self->pending_exception_ = std::current_exception();
-    return -1;
-  }
-}
-
-void ErkIntegrator::error_handler(int, const char* module, const char* function, char* message, void* user_data) {
-  auto* self = static_cast<ErkIntegrator*>(user_data);
-  self->last_error_ =
-      std::string(module ? module : "") + "::" + (function ? function : "") + ": " + (message ? message : "");
 }
 
 }  // namespace trady::detail

@@ -14,10 +14,11 @@
 #include <nvector/nvector_serial.h>
 
 #include "ode_integrator.hpp"
+#include "sundials_callbacks.hpp"
 
 namespace trady::detail {
 
-class ErkIntegrator final : public OdeIntegrator {
+class ErkIntegrator final : public OdeIntegrator, private SundialsCallbacks {
  public:
   /// settings.method must be one of the ERK methods (its Butcher table).
   ErkIntegrator(const SundialsContext& context, int dimension, const IntegratorSettings& settings);
@@ -40,9 +41,6 @@ class ErkIntegrator final : public OdeIntegrator {
   void accumulate_statistics(SolverStatistics& statistics) const override;
 
  private:
-  static int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
-  static int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data);
-  static void error_handler(int code, const char* module, const char* function, char* message, void* user_data);
   [[nodiscard]] SolverStatistics counters() const;
 
   struct NVectorDeleter {
@@ -52,10 +50,7 @@ class ErkIntegrator final : public OdeIntegrator {
     void operator()(void* mem) const { ERKStepFree(&mem); }
   };
 
-  int dimension_;
-  int root_count_ = 0;
   bool roots_initialized_ = false;
-  long root_calls_ = 0;  // calls of the root functions (each evaluates all of them)
   std::vector<int> directions_;
   SolverStatistics baseline_;  // the counters at the last restart
   StateVector storage_;        // owned here, wrapped by N_VMake_Serial so SUNDIALS never frees it
@@ -63,10 +58,6 @@ class ErkIntegrator final : public OdeIntegrator {
   StateVector dense_storage_;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, NVectorDeleter> dense_;
   std::unique_ptr<void, ArkodeDeleter> memory_;
-  RhsCallback rhs_;
-  RootCallback roots_;
-  std::exception_ptr pending_exception_;
-  std::string last_error_;
 };
 
 }  // namespace trady::detail
