@@ -114,7 +114,7 @@ class Run {
       result_.message = "model error in location '" + automaton_.location(c_.location).name +
                         "' near t = " + format_time(c_.time_s) + ": " + e.what();
     }
-    if (integrator_) integrator_->accumulate_statistics(result_.statistics);
+    if (integrator_ && !solver_.inherited) integrator_->accumulate_statistics(result_.statistics);
     record(SampleKind::kFinal);
     result_.final_time_s = c_.time_s;
     result_.final_location = c_.location;
