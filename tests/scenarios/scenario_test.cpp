@@ -269,7 +269,7 @@ ScenarioError error_of(const std::string& text, const MissionConfig& base = Miss
 /// A configuration in which every scenario key differs from paper_default().
 MissionConfig everything_changed() {
   MissionConfig c = MissionConfig::paper_default();
-  c.name = "all: \"changed\" \\ \t #not a comment";
+  c.name = "all: \"changed\" \\ #not a comment — é";
   c.seed = std::numeric_limits<std::uint64_t>::max();
   c.semantics = GuardSemantics::kSampled;
   c.integrator = Integrator::kBdf;
@@ -446,7 +446,10 @@ RC_GTEST_PROP(RoundTrip, RandomValidConfigsComeBack, ()) {
     return rc::gen::map(rc::gen::inRange(0, 1'000'000),
                         [lo, hi](int k) { return lo + (hi - lo) * (static_cast<double>(k) + 0.5) / 1'000'000.0; });
   };
-  c.name = *rc::gen::nonEmpty(rc::gen::container<std::string>(rc::gen::inRange<char>(1, 127)));
+  // Any printable ASCII (quotes, backslashes, '#', ':' included) and a multi-byte character; control
+  // characters are refused by validate() (scenario_check_name_* in tests/apps).
+  c.name = *rc::gen::nonEmpty(rc::gen::container<std::string>(rc::gen::inRange<char>(32, 127))) +
+           *rc::gen::element<std::string>("", "é", "—");
   c.seed = *rc::gen::arbitrary<std::uint64_t>();
   c.female.mass_scale = *in(0.5, 1.5);
   c.male.inertia_scale = *in(0.5, 1.5);
