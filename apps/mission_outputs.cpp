@@ -1,5 +1,7 @@
 #include "mission_outputs.hpp"
 
+#include "trady/automata/atomic_file.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -46,22 +48,8 @@ nlohmann::json statistics_json(const SolverStatistics& s) {
           {"nondeterministic_choices", s.nondeterministic_choices}};
 }
 
-std::string reason_of(const std::error_code& ec) { return ec ? ec.message() : std::string("unknown error"); }
-
 [[noreturn]] void fail(const fs::path& path, const std::string& what, const std::string& reason) {
   throw std::runtime_error("cannot " + what + " " + path.string() + ": " + reason);
-}
-
-// Writes `produce`'s output to `path`, reporting the OS's reason on failure.
-void write_file(const fs::path& path, const std::function<void(std::ostream&)>& produce) {
-  errno = 0;
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) fail(path, "write", errno != 0 ? std::strerror(errno) : "cannot open the file");
-  produce(file);
-  file.flush();
-  if (!file) fail(path, "write", errno != 0 ? std::strerror(errno) : "write error");
-  file.close();
-  if (!file) fail(path, "write", errno != 0 ? std::strerror(errno) : "error on close");
 }
 
 }  // namespace
@@ -146,33 +134,15 @@ nlohmann::json mission_summary_json(const MissionRun& run, const MissionSummary&
   return j;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const fs::path target(path);
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
-  try {
-    write_file(temporary, [&](std::ostream& o) { o << text; });
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    const std::string reason = reason_of(ec);
-    fs::remove(temporary, ec);
-    fail(target, "write", reason);
-  }
-}
-
 void prepare_output_directory(const std::string& directory) {
   const fs::path dir(directory);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) fail(dir, "create the output directory", ec ? ec.message() : "not a directory");
-  const fs::path probe = dir / ".trady-write-test.tmp";
-  write_file(probe, [](std::ostream& o) { o << "probe\n"; });
-  fs::remove(probe, ec);
+  // A temporary that is never published: proves the directory takes files, and leaves nothing.
+  AtomicFile probe(dir / ".trady-write-test");
+  probe.stream() << "probe\n";
+  probe.write();
 }
 
 std::vector<std::string> write_mission_outputs(const std::string& directory, const MissionRun& run,
@@ -197,36 +167,18 @@ std::vector<std::string> write_mission_outputs(const std::string& directory, con
       {kScenarioFile, [&](std::ostream& o) { o << yaml_text; }},
   };
 
-  std::vector<fs::path> temporaries;
-  auto remove_temporaries = [&] {
-    for (const fs::path& t : temporaries) {
-      std::error_code ignored;
-      fs::remove(t, ignored);
-    }
-  };
-  try {
-    for (const Output& o : outputs) {
-      temporaries.push_back(dir / (std::string(".") + o.name + ".tmp"));
-      write_file(temporaries.back(), o.produce);
-    }
-  } catch (...) {
-    remove_temporaries();
-    throw;
+  // Every file is written before any is renamed into place.
+  std::vector<AtomicFile> files;
+  files.reserve(std::size(outputs));
+  for (const Output& o : outputs) {
+    files.emplace_back(dir / o.name);
+    o.produce(files.back().stream());
+    files.back().write();
   }
-
   std::vector<std::string> written;
-  for (std::size_t i = 0; i < temporaries.size(); ++i) {
-    const fs::path target = dir / outputs[i].name;
-    fs::rename(temporaries[i], target, ec);
-    if (ec) {
-      const std::string reason = reason_of(ec);
-      for (std::size_t k = i; k < temporaries.size(); ++k) {
-        std::error_code ignored;
-        fs::remove(temporaries[k], ignored);
-      }
-      fail(target, "write", reason);
-    }
-    written.push_back(target.string());
+  for (AtomicFile& f : files) {
+    f.publish();
+    written.push_back(f.target().string());
   }
   return written;
 }

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "trady/automata/atomic_file.hpp"
+
 #include "trady/robot/mission.hpp"
 #include "trady/robot/mission_report.hpp"
 
@@ -24,10 +26,6 @@ void write_mission_events_csv(std::ostream& out, const MissionRun& run);
 void write_mission_trace_csv(std::ostream& out, const MissionTable& table);
 /// Everything in the summary, the scenario's name, seed and semantics, and the scenario as YAML.
 nlohmann::json mission_summary_json(const MissionRun& run, const MissionSummary& summary);
-
-/// Writes `text` to `path` through `.name.tmp` beside it and a rename: never a half-written file.
-/// @throws std::runtime_error naming the path and the reason.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 /// Creates `directory` if missing and checks that a file can be created in it, so that a bad --out
 /// fails before a long simulation rather than after it.

@@ -1,5 +1,6 @@
 trady_add_library(automata
   SOURCES
+    src/atomic_file.cpp
     src/builder.cpp
     src/validation.cpp
     src/hybrid_automaton.cpp

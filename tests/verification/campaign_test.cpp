@@ -448,7 +448,9 @@ TEST(CampaignFiles, WritersReplaceTheFileAtomically) {
   write_runs_csv(result, dir / "sub" / "runs.csv");
   for (const char* name : {"report.md", "report.json", "runs.csv"}) {
     EXPECT_TRUE(fs::is_regular_file(dir / "sub" / name)) << name;
-    EXPECT_FALSE(fs::exists(dir / "sub" / (std::string(".") + name + ".tmp"))) << name;
+  }
+  for (const auto& entry : fs::directory_iterator(dir / "sub")) {
+    EXPECT_NE(entry.path().filename().string().front(), '.') << "a temporary was left: " << entry.path();
   }
   std::ifstream csv(dir / "sub" / "runs.csv");
   std::stringstream text;

@@ -1,5 +1,7 @@
 #include "trady/verification/campaign_report.hpp"
 
+#include "trady/automata/atomic_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -113,38 +115,6 @@ nlohmann::json json_of(const CampaignRanges& r) {
           {"inertia_scale_half_width", r.inertia_scale_half_width},
           {"efficiency_half_width", r.efficiency_half_width},
           {"interaction_gain_scale", json_of(r.interaction_gain_scale)}};
-}
-
-// --- files -------------------------------------------------------------------------------------
-
-[[noreturn]] void fail(const fs::path& path, const std::string& reason) {
-  throw std::runtime_error("cannot write " + path.string() + ": " + reason);
-}
-
-void write_atomically(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  const fs::path parent = path.parent_path();
-  if (!parent.empty()) {
-    fs::create_directories(parent, ec);
-    if (ec) fail(path, "cannot create " + parent.string() + ": " + ec.message());
-  }
-  const fs::path temporary = parent / ("." + path.filename().string() + ".tmp");
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) fail(path, "cannot open " + temporary.string());
-    file << text;
-    file.close();
-    if (!file) {
-      fs::remove(temporary, ec);
-      fail(path, "writing " + temporary.string() + " failed");
-    }
-  }
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    fs::remove(temporary, ec);
-    fail(path, reason);
-  }
 }
 
 std::string optional_cell(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
@@ -542,19 +512,19 @@ std::string rates_by_parameter_csv(const RatesByParameter& rates) {
 
 void write_report_markdown(const CampaignReport& report, const std::filesystem::path& path,
                            const std::string& command_line, const std::vector<ReportFigure>& figures) {
-  write_atomically(path, report_markdown(report, command_line, figures));
+  write_file_atomically(path, report_markdown(report, command_line, figures));
 }
 
 void write_rates_by_parameter_csv(const RatesByParameter& rates, const std::filesystem::path& path) {
-  write_atomically(path, rates_by_parameter_csv(rates));
+  write_file_atomically(path, rates_by_parameter_csv(rates));
 }
 
 void write_report_json(const CampaignReport& report, const std::filesystem::path& path) {
-  write_atomically(path, report_json(report));
+  write_file_atomically(path, report_json(report));
 }
 
 void write_runs_csv(const CampaignResult& result, const std::filesystem::path& path) {
-  write_atomically(path, runs_csv(result));
+  write_file_atomically(path, runs_csv(result));
 }
 
 }  // namespace trady
