@@ -41,6 +41,17 @@ TEST(Thermostat, FirstTwentySwitchTimesMatchClosedFormAtRtol1e12) {
   for (int k = 0; k < 20; ++k) EXPECT_NEAR(result.events[k].time_s, expected[k], 1e-9) << "switch " << k + 1;
 }
 
+// The first 20 switching intervals of `result` against the closed form, each within `tolerance_s`.
+void expect_intervals_match(const SimulationResult& result, const ThermostatParameters& p, double tolerance_s) {
+  const auto expected = thermostat_switch_times(p, 20);
+  ASSERT_GE(result.events.size(), 20u);
+  for (int k = 0; k < 20; ++k) {
+    const double simulated_interval = result.events[k].time_s - (k ? result.events[k - 1].time_s : 0.0);
+    const double exact_interval = expected[k] - (k ? expected[k - 1] : 0.0);
+    EXPECT_NEAR(simulated_interval, exact_interval, tolerance_s) << "interval ending at switch " << k + 1;
+  }
+}
+
 // ARKODE's explicit Runge–Kutta tables at the thermostat's options keep its interval bound.
 class ThermostatErk : public ::testing::TestWithParam<Integrator> {};
 
@@ -50,13 +61,7 @@ TEST_P(ThermostatErk, SwitchingIntervalsMatchTheClosedForm) {
   options.integrator = GetParam();
   const SimulationResult result = Simulator(make_thermostat(p), options).run();
   ASSERT_EQ(result.status, RunStatus::kCompleted) << result.message;
-  const auto expected = thermostat_switch_times(p, 20);
-  ASSERT_GE(result.events.size(), 20u);
-  for (int k = 0; k < 20; ++k) {
-    const double simulated_interval = result.events[k].time_s - (k ? result.events[k - 1].time_s : 0.0);
-    const double exact_interval = expected[k] - (k ? expected[k - 1] : 0.0);
-    EXPECT_NEAR(simulated_interval, exact_interval, 1e-9) << "interval ending at switch " << k + 1;
-  }
+  expect_intervals_match(result, p, 1e-9);
 }
 
 // Verner 6(5) is left out: ARKODE's dense output (on which the roots are located) has degree at
@@ -74,13 +79,7 @@ TEST(Thermostat, VernerLocatesRootsOnlyToItsInterpolant) {
   options.integrator = Integrator::kErkVerner;
   const SimulationResult result = Simulator(make_thermostat(p), options).run();
   ASSERT_EQ(result.status, RunStatus::kCompleted) << result.message;
-  const auto expected = thermostat_switch_times(p, 20);
-  ASSERT_GE(result.events.size(), 20u);
-  for (int k = 0; k < 20; ++k) {
-    const double simulated_interval = result.events[k].time_s - (k ? result.events[k - 1].time_s : 0.0);
-    const double exact_interval = expected[k] - (k ? expected[k - 1] : 0.0);
-    EXPECT_NEAR(simulated_interval, exact_interval, 1e-7) << "interval ending at switch " << k + 1;
-  }
+  expect_intervals_match(result, p, 1e-7);
 }
 
 TEST(Thermostat, ClosedFormOfTheFirstSwitch) {

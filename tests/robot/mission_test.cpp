@@ -319,22 +319,19 @@ namespace {
 // Dormand–Prince 5(4) at the scenario's tolerances (rtol 1e-6, atol 1e-8) takes the jumps of CVODE
 // BDF at rtol 1e-10, atol 1e-12 — the same locations, every jump within 1e-6 s in continuous
 // semantics and at the same ticks in sampled semantics — and ends within 1e-4 of its state.
-MissionRun reference_run(GuardSemantics semantics) {
+MissionRun mission_with(GuardSemantics semantics, Integrator integrator, double rtol, double atol) {
   MissionConfig c = MissionConfig::paper_default();
   c.semantics = semantics;
-  c.integrator = Integrator::kBdf;
-  c.relative_tolerance = 1e-10;
-  c.absolute_tolerance = 1e-12;
+  c.integrator = integrator;
+  c.relative_tolerance = rtol;
+  c.absolute_tolerance = atol;
   return run_mission(c);
 }
 
+MissionRun reference_run(GuardSemantics semantics) { return mission_with(semantics, Integrator::kBdf, 1e-10, 1e-12); }
+
 MissionRun erk_run(GuardSemantics semantics) {
-  MissionConfig c = MissionConfig::paper_default();
-  c.semantics = semantics;
-  c.integrator = Integrator::kErkDormandPrince;
-  c.relative_tolerance = 1e-6;
-  c.absolute_tolerance = 1e-8;
-  return run_mission(c);
+  return mission_with(semantics, Integrator::kErkDormandPrince, 1e-6, 1e-8);
 }
 
 void expect_same_jumps(const MissionRun& got, const MissionRun& want, double tolerance_s) {
