@@ -16,10 +16,12 @@ add_executable(trady
   verify_command.cpp
   campaign_plots.cpp
   falsify_command.cpp
-  campaign_mpi.cpp)
+  campaign_mpi.cpp
+  model_commands.cpp
+  model_files.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(trady PRIVATE trady::hal_hil trady::hal trady::verification trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11 rapidcheck)
+target_link_libraries(trady PRIVATE trady::hal_hil trady::hal trady::mission_verification trady::verification trady::scenarios trady::robot trady::examples trady::automata trady::controllers nlohmann_json::nlohmann_json CLI11::CLI11 rapidcheck yaml-cpp)
 if(MPI_CXX_FOUND)
   # `mpirun -np K trady verify --runs N --mpi` (OpenMPI from Debian); without it --mpi reports an error.
   target_compile_definitions(trady PRIVATE TRADY_HAVE_MPI)

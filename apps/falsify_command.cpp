@@ -1,5 +1,7 @@
 #include "falsify_command.hpp"
 
+#include "model_commands.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -54,12 +56,20 @@ std::string evaluations_csv(const FalsificationResult& r) {
 CLI::App* add_falsify_command(CLI::App& app, FalsifyCommandOptions& options) {
   CLI::App* sub = app.add_subcommand(
       "falsify", "Search disturbances and model errors for the worst case of a specification of the mission");
-  sub->add_option("SCENARIO", options.scenario_path, "Scenario file (YAML); default: the embedded default scenario")
+  sub->add_option("SCENARIO", options.scenario_path,
+                  "Scenario file (YAML), or a model (" + join(command_models().names()) +
+                      "); default: the embedded default scenario")
       ->type_name("");
   sub->add_option("--spec", options.spec,
-                  "altitude: |z error| ≤ limit within 5 s after each switch; no_snag: the probe meets the drogue "
-                  "within its capture radius")
+                  "The mission: altitude (|z error| ≤ limit within 5 s after each switch) or no_snag (the probe meets "
+                  "the drogue within its capture radius); a model: an STL formula")
       ->capture_default_str();
+  sub->add_option("--plan", options.plan_path, "A model: what is searched (YAML); default: every parameter's range")
+      ->type_name("FILE");
+  sub->add_option_function<double>(
+         "--end-time", [&options](const double& t) { options.end_time_s = t; },
+         "A model: the end time of every run [s] (default: the model's)")
+      ->type_name("S");
   sub->add_option("--limit", options.limit_m, "altitude: the allowed excursion [m]")->capture_default_str();
   sub->add_option("--method", options.method,
                   "local: COBYLA from --restarts starting points; global: NLopt's CRS2 (controlled random search) "
@@ -101,6 +111,17 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out)
 }
 
 int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (const Model* model = model_named(options.scenario_path)) {
+    ModelCommandOptions m;
+    m.specs = {options.spec};
+    m.plan_path = options.plan_path;
+    m.output_directory = options.output_directory;
+    m.end_time_s = options.end_time_s;
+    m.evaluations = options.evaluations;
+    m.global_share = options.global_share;
+    m.seed = options.seed;
+    return run_model_falsify(*model, m, out, err);
+  }
   const MissionConfig base = load_mission_config(options.scenario_path, ScenarioOverrides{});
   FalsificationOptions f;
   f.spec = falsification_spec_from_string(options.spec);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,10 @@ struct FalsifyCommandOptions {
   std::vector<double> gust_scale = {0.5, 1.5};
   std::vector<double> downwash_scale = {0.5, 1.5};
   std::uint64_t seed = 1;
-  std::string output_directory;  ///< empty: print only
-  bool no_plots = false;         ///< with --out: no gnuplot figure (the trace table is still written)
+  std::string output_directory;      ///< empty: print only
+  bool no_plots = false;             ///< with --out: no gnuplot figure (the trace table is still written)
+  std::string plan_path;             ///< a model: what is searched (model_files.hpp)
+  std::optional<double> end_time_s;  ///< a model: the end time of every run
 };
 
 /// Registers the `falsify` subcommand; parsed values land in `options`.

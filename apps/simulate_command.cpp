@@ -1,5 +1,7 @@
 #include "simulate_command.hpp"
 
+#include "model_commands.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -217,8 +219,16 @@ void write_mission_directory(const std::string& directory, const MissionRun& run
 CLI::App* add_simulate_command(CLI::App& app, SimulateCommandOptions& options) {
   CLI::App* sub = app.add_subcommand("simulate", "Simulate one assembly/disassembly mission of the TRADY pair");
   sub->add_option("SCENARIO", options.scenario_path,
-                  "Scenario file (YAML; see `trady scenario show`); default: the embedded default scenario")
+                  "Scenario file (YAML; see `trady scenario show`), or a model (" + join(command_models().names()) +
+                      "); default: the embedded default scenario")
       ->type_name("");
+  CLI::Option_group* model = sub->add_option_group("model", "One run of a model (with MODEL)");
+  model->add_option("--spec", options.specs, "An STL formula to evaluate on the run (repeatable)")
+      ->type_name("FORMULA");
+  model->add_option("--spec-file", options.spec_file, "A file of STL formulas, one per line")->type_name("FILE");
+  model->add_option("--run", options.run_path, "A run file (parameters and inputs) written by verify or falsify")
+      ->type_name("FILE");
+  model->add_option("--param", options.params, "A parameter's value, NAME=VALUE (repeatable)")->type_name("NAME=VALUE");
   sub->add_option("--out", options.output_directory,
                   "Write events.csv, trace.csv, summary.json, scenario.yaml and the plots into this directory "
                   "(created if missing)")
@@ -235,6 +245,20 @@ CLI::App* add_simulate_command(CLI::App& app, SimulateCommandOptions& options) {
 }
 
 int run_simulate_command(const SimulateCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (const Model* model = model_named(options.scenario_path)) {
+    ModelCommandOptions m;
+    m.specs = options.specs;
+    m.spec_file = options.spec_file;
+    m.run_path = options.run_path;
+    m.params = options.params;
+    m.output_directory = options.output_directory;
+    m.end_time_s = options.overrides.end_time_s;
+    return run_model_simulate(*model, m, out, err);
+  }
+  if (!options.specs.empty() || !options.spec_file.empty() || !options.run_path.empty() || !options.params.empty()) {
+    throw std::invalid_argument("--spec, --spec-file, --run and --param apply to a model (" +
+                                join(command_models().names()) + "), not to a mission scenario");
+  }
   const MissionConfig config = load_mission_config(options.scenario_path, options.overrides);
   if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
 

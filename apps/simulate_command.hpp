@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -36,6 +37,11 @@ struct SimulateCommandOptions {
   ScenarioOverrides overrides;
   bool quiet = false;     ///< no progress lines on stderr
   bool no_plots = false;  ///< with --out: skip the gnuplot figures
+  // A registered model instead of a scenario (`trady simulate MODEL …`, model_commands.hpp).
+  std::vector<std::string> specs;   ///< --spec, repeatable: evaluated on the run
+  std::string spec_file;            ///< --spec-file
+  std::string run_path;             ///< --run FILE: parameters and inputs of one run
+  std::vector<std::string> params;  ///< --param NAME=VALUE
 };
 
 /// Registers the `simulate` subcommand; parsed values land in `options`.

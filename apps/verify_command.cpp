@@ -1,5 +1,7 @@
 #include "verify_command.hpp"
 
+#include "model_commands.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -379,8 +381,22 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
   CLI::App* sub = app.add_subcommand(
       "verify", "Verify the TRADY mission: graph checks (--graph), properties (--properties), Monte Carlo (--runs N)");
   sub->add_option("SCENARIO", options.scenario_path,
-                  "Scenario file (YAML; see `trady scenario show`); default: the embedded default scenario")
+                  "Scenario file (YAML; see `trady scenario show`), or a model (" + join(command_models().names()) +
+                      "); default: the embedded default scenario")
       ->type_name("");
+  CLI::Option_group* model = sub->add_option_group("model", "Specs of a model (with MODEL)");
+  model->add_option("--spec", options.specs, "An STL formula every run must satisfy (repeatable), e.g. 'G(h >= 0)'")
+      ->type_name("FORMULA");
+  model->add_option("--spec-file", options.spec_file, "A file of STL formulas, one per line ('#' starts a comment)")
+      ->type_name("FILE");
+  model
+      ->add_option("--plan", options.plan_path,
+                   "What a campaign draws (YAML: parameters and inputs with distributions); default: every "
+                   "parameter uniform over its declared range")
+      ->type_name("FILE");
+  model->add_option("--max-inputs", options.max_inputs, "--properties: the longest generated input timeline")
+      ->capture_default_str()
+      ->type_name("N");
   sub->add_flag("--graph", options.graph,
                 "Check the discrete graph of the scenario's automaton (Boost.Graph): every location reachable, no "
                 "deadlock but the terminal locations, every cycle left by a timeout, Abort reachable");
@@ -415,8 +431,15 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
                    "Worker threads (0: one per hardware thread); the results do not depend on it")
       ->capture_default_str()
       ->type_name("J");
-  campaign->add_option("--theta", options.theta, "The SPRT's question: is P(assembly) ≥ θ? (δ = 0.05, α = β = 0.05)")
-      ->capture_default_str()
+  campaign
+      ->add_option_function<double>(
+          "--theta",
+          [&options](const double& theta) {
+            options.theta = theta;
+            options.theta_given = true;
+          },
+          "The SPRT's question: is P(assembly) ≥ θ? (δ = 0.05, α = β = 0.05); for a model: is P(spec holds) ≥ θ? "
+          "(default 0.85 for the mission, no SPRT for a model)")
       ->type_name("θ");
   campaign
       ->add_option_function<double>(
@@ -451,6 +474,30 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
 }
 
 int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (const Model* model = model_named(options.scenario_path)) {
+    ModelCommandOptions m;
+    m.specs = options.specs;
+    m.spec_file = options.spec_file;
+    m.plan_path = options.plan_path;
+    m.output_directory = options.output_directory;
+    m.end_time_s = options.end_time_s;
+    m.properties = options.properties;
+    m.cases = options.cases;
+    m.max_inputs = options.max_inputs;
+    m.runs = options.runs;
+    m.seed = options.seed;
+    m.jobs = options.jobs;
+    if (options.theta_given) m.theta = options.theta;
+    m.quiet = options.quiet;
+    if (options.graph) throw std::invalid_argument("for a model, use `trady graph " + model->name + "`");
+    return run_model_verify(*model, m, out, err);
+  }
+  if (!options.specs.empty() || !options.spec_file.empty() || !options.plan_path.empty()) {
+    throw std::invalid_argument(
+        "--spec, --spec-file and --plan apply to a model (" + join(command_models().names()) + "); '" +
+        (options.scenario_path.empty() ? std::string("the default scenario") : options.scenario_path) +
+        "' is a mission scenario, whose campaign reports its own outcomes");
+  }
   if (options.graph) {
     const MissionConfig config = load_mission_config(options.scenario_path, ScenarioOverrides{});
     const GraphCheckReport report = check_graph(make_mission(config));

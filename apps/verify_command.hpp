@@ -11,6 +11,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -40,6 +41,12 @@ struct VerifyCommandOptions {
   std::string progress = "auto";
   bool no_plots = false;  ///< with --out: skip the gnuplot docking-time histogram
   bool mpi = false;       ///< shard the runs across MPI ranks (under mpirun); rank 0 reports
+  // A registered model instead of a scenario (`trady verify MODEL --spec F …`, model_commands.hpp).
+  std::vector<std::string> specs;  ///< --spec, repeatable
+  std::string spec_file;           ///< --spec-file
+  std::string plan_path;           ///< --plan
+  int max_inputs = 4;              ///< --properties: the longest generated input timeline
+  bool theta_given = false;        ///< --theta was given (a model's campaign then runs an SPRT per spec)
 };
 
 /// Registers the `verify` subcommand; parsed values land in `options`.

@@ -11,6 +11,7 @@ trady_add_library(automata
     src/ode_integrator.cpp
     src/declarations.cpp
     src/discrete_semantics.cpp
+    src/model.cpp
     src/names.cpp
     src/simulator.cpp
     src/state_layout.cpp

@@ -39,6 +39,12 @@ trady_warnings(bench_executor)
 target_link_libraries(bench_executor PRIVATE trady_bench_support trady::hal_hil trady::scenarios)
 target_compile_definitions(bench_executor PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# Cost of STL monitoring (trady::specs) on a 60 s trace of the default mission against its simulation (docs/performance.md).
+add_executable(bench_specs specs_bench.cpp)
+trady_warnings(bench_specs)
+target_link_libraries(bench_specs PRIVATE trady_bench_support trady::specs trady::robot)
+target_compile_definitions(bench_specs PRIVATE TRADY_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
 # Smoke tests (label "bench", not "unit"). The root CMakeLists.txt calls enable_testing() only after
 # this directory has been added, and add_test() in a directory where testing is not enabled is
 # silently dropped, so testing is enabled here too (it applies to this directory and below).
@@ -52,6 +58,8 @@ if(TRADY_BUILD_TESTS)
   set_tests_properties(bench_controller_cycle_quick PROPERTIES LABELS "bench" TIMEOUT 120)
   add_test(NAME bench_mission_quick COMMAND bench_mission --end 6 --repeat 1)
   set_tests_properties(bench_mission_quick PROPERTIES LABELS "bench" TIMEOUT 120)
+  add_test(NAME bench_specs_quick COMMAND bench_specs --end 6 --repeat 1 --monitor-repeat 1)
+  set_tests_properties(bench_specs_quick PROPERTIES LABELS "bench" TIMEOUT 120)
   add_test(NAME bench_executor_quick COMMAND bench_executor --seconds 2)
   set_tests_properties(bench_executor_quick PROPERTIES LABELS "bench" TIMEOUT 60)
   add_test(NAME user_guide_tank COMMAND user_guide_tank ${CMAKE_CURRENT_BINARY_DIR}/user_guide_tank_out)

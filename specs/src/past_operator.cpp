@@ -27,10 +27,15 @@ double PastOperator::update(double time_s, double left, double right) {
   const double newest = time_s - window_.lower;
 
   if (kind_ == Formula::Kind::kSince) {
-    if (window_.lower == 0.0 && unbounded) {
-      // ψ S φ over [0, ∞]: y_i = max(ψ_i, min(φ_i, y_{i−1})), y_{−1} = −∞.
+    if (window_.lower == 0.0) {
+      // φ S ψ over [0, ∞]: y_i = max(ψ_i, min(φ_i, y_{i−1})), y_{−1} = −∞.
       previous_ = std::max(right, std::min(left, previous_));
-      return previous_;
+      if (unbounded) return previous_;
+      // φ S[0,b] ψ = O[0,b] ψ ∧ (φ S ψ), exactly (as for U): O by a monotonic deque, O(1) amortised.
+      while (!ready_.empty() && right >= ready_.back().value) ready_.pop_back();
+      ready_.push_back({time_s, right, 0.0});
+      while (!at_or_after(ready_.front().time_s, oldest)) ready_.pop_front();
+      return std::min(previous_, ready_.front().value);
     }
     // Every earlier sample j now also needs φ at this sample to hold (j < k ≤ i).
     for (auto& e : pending_) e.since = std::min(e.since, left);

@@ -328,11 +328,24 @@ class Compiler {
       fail(e.position, "'" + e.name + "' names both a state component and a discrete variable of " + automaton_.name() +
                            "; rename one of them in the model");
     }
+    const auto& parameters = automaton_.declarations().parameters;
+    const auto parameter =
+        std::find_if(parameters.begin(), parameters.end(), [&](const ParameterSpec& p) { return p.name == e.name; });
+    if ((in_state || discrete) && parameter != parameters.end()) {
+      fail(e.position, "'" + e.name + "' names both a signal and a parameter of " + automaton_.name() +
+                           "; rename one of them in the model");
+    }
     if (discrete) return {Op::kDiscrete, 0, *discrete, 0};
+    // A declared parameter is a constant of the run: its value in this automaton.
+    if (parameter != parameters.end()) return {Op::kConstant, parameter->default_value, 0, 0};
     if (!in_state) {
       const auto known = known_signals(automaton_);
-      fail(e.position, "unknown signal '" + e.name + "'" + hint(e.name, known) + "; the signals of " +
-                           automaton_.name() + " are: " + listing(known));
+      std::vector<std::string> names;
+      for (const auto& p : parameters) names.push_back(p.name);
+      std::vector<std::string> all = known;
+      all.insert(all.end(), names.begin(), names.end());
+      fail(e.position, "unknown signal '" + e.name + "'" + hint(e.name, all) + "; the signals of " + automaton_.name() +
+                           " are: " + listing(known) + (names.empty() ? "" : "; its parameters: " + listing(names)));
     }
     const auto found = std::find(out_.state_signals.begin(), out_.state_signals.end(), per_location);
     if (found != out_.state_signals.end())
@@ -463,6 +476,15 @@ void until_window(const std::vector<SpecSample>& s, const std::vector<double>& p
     for (std::size_t i = n; i-- > 0;) next = out[i] = std::max(psi[i], std::min(phi[i], next));
     return;
   }
+  if (w.lower == 0.0) {
+    // φ U[0,b] ψ = F[0,b] ψ ∧ (φ U ψ), exactly (for robustness too): if the unbounded witness j lies
+    // beyond the window, the window's best ψ sample comes earlier and φ holds up to it. O(n).
+    std::vector<double> within(n);
+    future_window(s, psi, w, /*minimum=*/false, within);
+    until_window(s, phi, psi, Interval{}, out);
+    for (std::size_t i = 0; i < n; ++i) out[i] = std::min(out[i], within[i]);
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const double t = s[i].time_s;
     double best = -kInf;
@@ -582,6 +604,12 @@ class BooleanEvaluation {
   bool in_past(std::size_t i, std::size_t j, Interval w) const {
     return at_or_before(s_[j].time_s, s_[i].time_s - w.lower) && at_or_after(s_[j].time_s, s_[i].time_s - w.upper);
   }
+  bool before_end(std::size_t i, std::size_t j, Interval w) const {
+    return at_or_before(s_[j].time_s, s_[i].time_s + w.upper);
+  }
+  bool after_start(std::size_t i, std::size_t j, Interval w) const {
+    return at_or_after(s_[j].time_s, s_[i].time_s - w.upper);
+  }
 
   bool compute(std::size_t k, std::size_t i) {
     const Node& node = c_.nodes[k];
@@ -607,10 +635,11 @@ class BooleanEvaluation {
         return !holds(l, i) || holds(r, i);
       case Formula::Kind::kIff:
         return holds(l, i) == holds(r, i);
+      // The loops stop at the window's far end (samples are in time order).
       case Formula::Kind::kAlways:
       case Formula::Kind::kEventually: {
         const bool every = node.kind == Formula::Kind::kAlways;
-        for (std::size_t j = i; j < n; ++j) {
+        for (std::size_t j = i; j < n && before_end(i, j, node.window); ++j) {
           if (in_future(i, j, node.window) && holds(l, j) != every) return !every;
         }
         return every;
@@ -618,25 +647,24 @@ class BooleanEvaluation {
       case Formula::Kind::kHistorically:
       case Formula::Kind::kOnce: {
         const bool every = node.kind == Formula::Kind::kHistorically;
-        for (std::size_t j = 0; j <= i; ++j) {
+        for (std::size_t j = i + 1; j-- > 0 && after_start(i, j, node.window);) {
           if (in_past(i, j, node.window) && holds(l, j) != every) return !every;
         }
         return every;
       }
-      case Formula::Kind::kUntil:
-        for (std::size_t j = i; j < n; ++j) {
-          if (!in_future(i, j, node.window) || !holds(r, j)) continue;
-          bool before = true;
-          for (std::size_t q = i; q < j && before; ++q) before = holds(l, q);
-          if (before) return true;
+      case Formula::Kind::kUntil: {
+        // φ must hold on [i, j): walk j forward and stop at the first sample where φ fails.
+        for (std::size_t j = i; j < n && before_end(i, j, node.window); ++j) {
+          if (in_future(i, j, node.window) && holds(r, j)) return true;
+          if (!holds(l, j)) return false;
         }
         return false;
+      }
       case Formula::Kind::kSince:
-        for (std::size_t j = 0; j <= i; ++j) {
-          if (!in_past(i, j, node.window) || !holds(r, j)) continue;
-          bool after = true;
-          for (std::size_t q = j + 1; q <= i && after; ++q) after = holds(l, q);
-          if (after) return true;
+        // φ must hold on (j, i]: walk j back and stop once φ fails at j (it must hold at j for j − 1).
+        for (std::size_t j = i + 1; j-- > 0 && after_start(i, j, node.window);) {
+          if (in_past(i, j, node.window) && holds(r, j)) return true;
+          if (!holds(l, j)) return false;
         }
         return false;
     }

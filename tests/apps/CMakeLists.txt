@@ -263,3 +263,43 @@ add_test(NAME cli_deploy_sigterm_disarms
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy_sigterm.sh $<TARGET_FILE:trady>
                  ${CMAKE_CURRENT_BINARY_DIR}/deploy_sigterm)
 set_tests_properties(cli_deploy_sigterm_disarms PROPERTIES LABELS "cli;hal" TIMEOUT 60)
+
+# --- any model with STL specs (model_commands) ------------------------------------------------------
+trady_add_cli_test(verify_model_bouncing_ball_ground ARGS "verify|bouncing_ball|--spec|G(h >= -1e-9)|--runs|100"
+                   REGEX "G\\(h >= -1e-9\\) +100/100")
+trady_add_cli_test(verify_model_thermostat_band
+                   ARGS "verify|thermostat|--spec|G(x >= low_threshold - 1e-6 & x <= high_threshold + 1e-6)|--runs|100|--jobs|2"
+                   REGEX "100/100")
+trady_add_cli_test(verify_model_properties_pass ARGS "verify|thermostat|--spec|G(x <= high_threshold + 1e-6)|--properties|--cases|20"
+                   REGEX "passed after 20 cases")
+trady_add_cli_test(verify_model_unknown_signal ARGS "verify|bouncing_ball|--spec|G(q > 0)|--runs|3" EXIT 2
+                   REGEX "--spec 1: spec at column 3: unknown signal 'q' \\(did you mean 'h'\\?\\); the signals of bouncing_ball are: h, v")
+trady_add_cli_test(verify_model_malformed_spec ARGS "verify|bouncing_ball|--spec|G(h >= )|--runs|3" EXIT 2
+                   REGEX "column 8: expected an expression")
+trady_add_cli_test(verify_model_unbounded_nested ARGS "verify|bouncing_ball|--spec|G(F(h > 0))|--runs|3" EXIT 2
+                   REGEX "an unbounded F inside G")
+trady_add_cli_test(verify_model_needs_a_spec ARGS "verify|bouncing_ball|--runs|3" EXIT 2 REGEX "give the specs to check")
+trady_add_cli_test(verify_model_bad_spec_writes_nothing
+                   ARGS "verify|bouncing_ball|--spec|G(h >= )|--runs|3|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_spec_out"
+                   EXIT 2 CLEAN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_spec_out ABSENT ${CMAKE_CURRENT_BINARY_DIR}/bad_spec_out)
+trady_add_cli_test(simulate_model_with_params ARGS "simulate|thermostat|--param|low_threshold=17|--spec|G(x >= 17 - 1e-6)"
+                   REGEX "low_threshold = 17 degC.*G\\(x >= 17 - 1e-6\\) +yes")
+trady_add_cli_test(simulate_model_bad_param ARGS "simulate|thermostat|--param|low_threshold=40" EXIT 2
+                   REGEX "'low_threshold' = 40 degC lies outside its range \\[15, 19\\]")
+trady_add_cli_test(falsify_model_thermostat ARGS "falsify|thermostat|--spec|G(x >= 17.5)|--evaluations|40|--out|${CMAKE_CURRENT_BINARY_DIR}/falsify_model_out" EXIT 1
+                   REGEX "counterexample written to")
+foreach(mode properties runs)
+  if(mode STREQUAL "properties")
+    set(file counterexample.yaml)
+    set(spec "G(!event(fall))")
+  else()
+    set(file worst_1.yaml)
+    set(spec "G(in(balance) -> abs(theta) < 0.3)")
+  endif()
+  add_test(NAME cli_replay_model_counterexample_${mode}
+           COMMAND ${CMAKE_COMMAND} -DTRADY=$<TARGET_FILE:trady> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replay_${mode}
+                   -DMODEL=cart_pole "-DSPEC=${spec}" -DMODE=${mode} -DFILE=${file}
+                   "-DEXTRA=--end-time|12|--plan|${CMAKE_CURRENT_SOURCE_DIR}/plans/cart_pole_pushes.yaml"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_counterexample.cmake)
+  set_tests_properties(cli_replay_model_counterexample_${mode} PROPERTIES LABELS "cli" TIMEOUT 120)
+endforeach()

@@ -258,5 +258,26 @@ TEST(SpecOnExamples, ThermostatStaysInItsBand) {
   EXPECT_TRUE(evaluate(Spec::parse("G(in(on) -> O[0, 100] event(heat))", thermostat), run).satisfied);
 }
 
+TEST(SpecOnExamples, DeclaredParametersAreTheRunsConstants) {
+  examples::ThermostatParameters p;
+  p.low_threshold = 16.0;
+  p.high_threshold = 23.5;
+  const HybridAutomaton thermostat = examples::make_thermostat(p);
+  const SimulationResult run = Simulator(thermostat, examples::thermostat_options(p)).run();
+  const Spec band = Spec::parse("G(x >= low_threshold - 1e-6 & x <= high_threshold + 1e-6)", thermostat);
+  EXPECT_TRUE(evaluate(band, run).satisfied);
+  // It reaches both thresholds: the band's robustness is the rounding margin.
+  EXPECT_NEAR(evaluate(band, run).robustness, 1e-6, 1e-7);
+  EXPECT_FALSE(evaluate(Spec::parse("G(x >= 18)", thermostat), run).satisfied);
+  try {
+    (void)Spec::parse("G(x < hgh_threshold)", thermostat);
+    ADD_FAILURE();
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'high_threshold'?"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("its parameters: decay_rate_per_s, heating_rate"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace trady::specs

@@ -4,10 +4,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "parameter_table.hpp"
 #include "trady/automata/builder.hpp"
 
 namespace trady::examples {
 namespace {
+
+// Ranges a campaign may draw from: any combination is a valid ball.
+const std::array<detail::ParameterField<BouncingBallParameters>, 3> kParameters = {{
+    {"initial_height_m", "m", &BouncingBallParameters::initial_height_m, 0.1, 100.0, "height it is dropped from"},
+    {"gravity_mps2", "m/s^2", &BouncingBallParameters::gravity_mps2, 0.1, 100.0, "gravitational acceleration"},
+    {"restitution", "", &BouncingBallParameters::restitution, 0.05, 0.95, "rebound speed / impact speed"},
+}};
 
 void check(const BouncingBallParameters& p) {
   if (!(p.initial_height_m > 0.0)) {
@@ -47,8 +55,13 @@ HybridAutomaton make_bouncing_ball(const BouncingBallParameters& p) {
       })
       .action("impact");
   b.action("impact", "the ball hits the ground");
+  detail::declare_parameters(b, kParameters, p);
   b.initial("falling", (StateVector(2) << p.initial_height_m, 0.0).finished());
   return b.build();
+}
+
+BouncingBallParameters bouncing_ball_parameters(const ParameterValues& values) {
+  return detail::parameters_from(kParameters, values);
 }
 
 std::vector<double> bouncing_ball_bounce_times(const BouncingBallParameters& p, int count) {

@@ -2,10 +2,21 @@
 
 #include <stdexcept>
 
+#include "parameter_table.hpp"
 #include "trady/automata/builder.hpp"
 
 namespace trady::examples {
 namespace {
+
+// Ranges a campaign may draw from: any combination approaches (x2 > x1, v2 < v1).
+const std::array<detail::ParameterField<MergingBodiesParameters>, 6> kParameters = {{
+    {"mass_1_kg", "kg", &MergingBodiesParameters::mass_1_kg, 0.1, 10.0, "mass of body 1"},
+    {"mass_2_kg", "kg", &MergingBodiesParameters::mass_2_kg, 0.1, 10.0, "mass of body 2"},
+    {"position_1_m", "m", &MergingBodiesParameters::position_1_m, -1.0, 1.0, "start position of body 1"},
+    {"velocity_1_mps", "m/s", &MergingBodiesParameters::velocity_1_mps, 1.0, 2.0, "velocity of body 1"},
+    {"position_2_m", "m", &MergingBodiesParameters::position_2_m, 3.0, 5.0, "start position of body 2"},
+    {"velocity_2_mps", "m/s", &MergingBodiesParameters::velocity_2_mps, -1.0, 0.5, "velocity of body 2"},
+}};
 
 void check(const MergingBodiesParameters& p) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("merging bodies: " + what); };
@@ -41,9 +52,14 @@ HybridAutomaton make_merging_bodies(const MergingBodiesParameters& p) {
       })
       .action("latch");
   b.action("latch", "the coupling latches the two bodies together");
+  detail::declare_parameters(b, kParameters, p);
   b.initial("separate",
             (StateVector(4) << p.position_1_m, p.velocity_1_mps, p.position_2_m, p.velocity_2_mps).finished());
   return b.build();
+}
+
+MergingBodiesParameters merging_bodies_parameters(const ParameterValues& values) {
+  return detail::parameters_from(kParameters, values);
 }
 
 double merging_bodies_contact_time(const MergingBodiesParameters& p) {

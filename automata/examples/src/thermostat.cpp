@@ -4,10 +4,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "parameter_table.hpp"
 #include "trady/automata/builder.hpp"
 
 namespace trady::examples {
 namespace {
+
+// Ranges a campaign may draw from: any combination switches periodically (h/a ≥ 25 > high,
+// initial in (low, high]).
+const std::array<detail::ParameterField<ThermostatParameters>, 5> kParameters = {{
+    {"initial_temperature", "degC", &ThermostatParameters::initial_temperature, 19.5, 21.0,
+     "temperature at t = 0 (off)"},
+    {"low_threshold", "degC", &ThermostatParameters::low_threshold, 15.0, 19.0, "off → on at this temperature"},
+    {"high_threshold", "degC", &ThermostatParameters::high_threshold, 21.5, 24.0, "on → off at this temperature"},
+    {"decay_rate_per_s", "1/s", &ThermostatParameters::decay_rate_per_s, 0.05, 0.2, "a in x' = -a x (+ h)"},
+    {"heating_rate", "degC/s", &ThermostatParameters::heating_rate, 5.0, 10.0, "h while on"},
+}};
 
 void check(const ThermostatParameters& p) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("thermostat: " + what); };
@@ -43,8 +55,13 @@ HybridAutomaton make_thermostat(const ThermostatParameters& p) {
       .when(Predicate::component_at_least("x ≥ high", 0, p.high_threshold))
       .action("heater_off");
   b.action("heater_on", "switch the heater on").action("heater_off", "switch the heater off");
+  detail::declare_parameters(b, kParameters, p);
   b.initial("off", (StateVector(1) << p.initial_temperature).finished());
   return b.build();
+}
+
+ThermostatParameters thermostat_parameters(const ParameterValues& values) {
+  return detail::parameters_from(kParameters, values);
 }
 
 std::vector<double> thermostat_switch_times(const ThermostatParameters& p, int count) {

@@ -2,7 +2,7 @@
 // A formula bound to one automaton's names and evaluated on its runs.
 //
 //   const Spec spec = Spec::parse("G(in(balance) -> abs(theta) < 0.3)", automaton);
-//   const SpecEvaluation e = evaluate(spec, automaton, result);   // e.robustness, e.satisfied
+//   const SpecEvaluation e = evaluate(spec, result);   // e.robustness, e.satisfied (at the start)
 //
 // Semantics (discrete time on the run record). A run is the sequence of its trace samples in
 // order: the initial state, the output samples, and at every jump both the pre-jump and the
@@ -59,8 +59,9 @@ struct CompiledSpec;
 }
 
 /// A formula whose names are resolved against an automaton: every signal is a state component of
-/// at least one location (by the layouts' names, e.g. female.position_m.z or rotor_thrust_n[3])
-/// or a discrete variable, every in(...) a location, every event(...) an edge label.
+/// at least one location (by the layouts' names, e.g. female.position_m.z or rotor_thrust_n[3]),
+/// a discrete variable, or a declared parameter (a constant: its value in this automaton, e.g.
+/// `G(x <= high_threshold)`); every in(...) is a location, every event(...) an edge label.
 class Spec {
  public:
   /// @throws SpecError (with the position in `text`) for an unknown name, listing the known ones,

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/model.hpp"
 #include "trady/automata/simulation_options.hpp"
 
 namespace trady::examples {
@@ -18,6 +19,9 @@ struct BouncingBallParameters {
 /// edge "bounce": guard h ≤ 0 ∧ v ≤ 0, reset v' = −e·v. Starts at rest at h0.
 /// @throws std::invalid_argument for h0 ≤ 0, g ≤ 0 or e outside (0, 1).
 HybridAutomaton make_bouncing_ball(const BouncingBallParameters& parameters = {});
+
+/// The parameters for values in the order the automaton declares them (none: the defaults).
+BouncingBallParameters bouncing_ball_parameters(const ParameterValues& values);
 
 /// Closed form: t_1 = √(2h0/g); t_{k+1} = t_k + 2 e^k √(2 g h0) / g.
 std::vector<double> bouncing_ball_bounce_times(const BouncingBallParameters& parameters, int count);

@@ -2,6 +2,7 @@
 // Two bodies on a line that merge on contact and stay merged: dimension 4 → 2.
 
 #include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/model.hpp"
 #include "trady/automata/simulation_options.hpp"
 
 namespace trady::examples {
@@ -19,6 +20,8 @@ struct MergingBodiesParameters {
 /// inelastic: reset to "merged" (x, v) at the centre of mass with v = (m1 v1 + m2 v2)/(m1 + m2);
 /// "merged" is terminal (free motion, no outgoing edge).
 HybridAutomaton make_merging_bodies(const MergingBodiesParameters& parameters = {});
+/// The parameters for values in the order the automaton declares them (none: the defaults).
+MergingBodiesParameters merging_bodies_parameters(const ParameterValues& values);
 
 /// Closed form: (x2 − x1) / (v1 − v2).
 double merging_bodies_contact_time(const MergingBodiesParameters& parameters);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/model.hpp"
 #include "trady/automata/simulation_options.hpp"
 
 namespace trady::examples {
@@ -17,5 +18,7 @@ std::vector<std::string> example_names();
 HybridAutomaton make_example(std::string_view name);
 /// Its recommended simulation options.
 SimulationOptions example_options(std::string_view name);
+/// Adds every example as a model (its declared parameters, its build and options per value).
+void register_examples(ModelRegistry& registry);
 
 }  // namespace trady::examples

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "trady/automata/hybrid_automaton.hpp"
+#include "trady/automata/model.hpp"
 #include "trady/automata/simulation_options.hpp"
 
 namespace trady::examples {
@@ -19,6 +20,8 @@ struct ThermostatParameters {
 /// Two locations of dimension 1 with invariants x ≥ low (off) and x ≤ high (on).
 /// @throws std::invalid_argument when the parameters admit no periodic switching.
 HybridAutomaton make_thermostat(const ThermostatParameters& parameters = {});
+/// The parameters for values in the order the automaton declares them (none: the defaults).
+ThermostatParameters thermostat_parameters(const ParameterValues& values);
 
 /// Closed form: off from x0 reaches low after (1/a) ln(x0/low); on from low reaches high after
 /// (1/a) ln((h/a − low)/(h/a − high)); off from high reaches low after (1/a) ln(high/low).

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "trady/robot/mission_config.hpp"
+#include "trady/verification/random_keys.hpp"
 
 namespace trady {
 
@@ -122,10 +123,6 @@ struct CampaignResult {
   /// records.size() / wall_time_s (0 when no time was measured).
   [[nodiscard]] double runs_per_second() const;
 };
-
-/// The generator of run `index` of a campaign with `seed`: splitmix64 of a key mixing both.
-/// Exposed so that a single run can be replayed (campaign_run_config()).
-std::uint64_t campaign_run_key(std::uint64_t seed, long index);
 
 /// The configuration of run `index`: `base` with the parameters drawn for (options.seed, index),
 /// config.seed derived from the same key, and options.output_period_s. `drawn` (optional) receives

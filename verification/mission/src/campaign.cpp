@@ -15,6 +15,7 @@
 #include "trady/automata/text_format.hpp"
 #include "trady/robot/mission.hpp"
 #include "trady/robot/mission_report.hpp"
+#include "trady/verification/random_keys.hpp"
 
 namespace trady {
 namespace {
@@ -25,32 +26,6 @@ using Clock = std::chrono::steady_clock;
 void require(bool condition, const std::string& message) {
   if (!condition) throw std::invalid_argument(message);
 }
-
-// splitmix64's output function (Steele, Lea & Flood 2014; the seeding generator of xoshiro).
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ULL;
-
-// A splitmix64 stream: portable (unlike std:: distributions, whose algorithms are unspecified),
-// so a campaign draws the same parameters with every standard library.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t state) : state_(state) {}
-  std::uint64_t next() { return mix64(state_ += kGolden); }
-  /// Uniform in [lo, hi) (lo for lo = hi), from the top 53 bits.
-  double uniform(double lo, double hi) {
-    const double u = static_cast<double>(next() >> 11) * 0x1.0p-53;
-    return lo + (hi - lo) * u;
-  }
-  double symmetric(double half_width) { return uniform(-half_width, half_width); }
-
- private:
-  std::uint64_t state_;
-};
 
 void check_range(const UniformRange& r, const std::string& name) {
   require(std::isfinite(r.lo) && std::isfinite(r.hi), "campaign ranges: " + name + " must be finite (got [" +
@@ -169,10 +144,6 @@ std::string RunRecord::failure_cause() const {
 
 double CampaignResult::runs_per_second() const {
   return wall_time_s > 0.0 ? static_cast<double>(records.size()) / wall_time_s : 0.0;
-}
-
-std::uint64_t campaign_run_key(std::uint64_t seed, long index) {
-  return mix64(mix64(seed + kGolden) ^ (static_cast<std::uint64_t>(index) * kGolden + 0xD1B54A32D192ED03ULL));
 }
 
 MissionConfig campaign_run_config(const MissionConfig& base, const CampaignOptions& options, long index,

@@ -1,5 +1,7 @@
 #include "trady/verification/falsification.hpp"
 
+#include "trady/verification/unit_cube_search.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,8 +10,6 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <nlopt.hpp>
 
 #include "trady/guards/relative_pose.hpp"
 #include "trady/robot/mission_report.hpp"
@@ -97,29 +97,6 @@ ProbeSample probe_sample(const MissionConfig& c, const MissionModels& models, co
   const RelativePose p = relative_pose(f.female, f.male);
   const double mouth = c.tolerances.docking.target_position_m.x() + c.mechanism.drogue_depth_m;
   return ProbeSample{p.position_m.tail<2>().norm(), p.position_m.x() <= mouth};
-}
-
-// One NLopt run of `algorithm` from u (updated in place) with `budget` evaluations.
-template <typename Objective>
-void minimise(nlopt::algorithm algorithm, std::vector<double>& u, int budget, double initial_step, Objective& objective,
-              unsigned population = 0) {
-  nlopt::opt opt(algorithm, kDimension);
-  opt.set_lower_bounds(std::vector<double>(kDimension, 0.0));
-  opt.set_upper_bounds(std::vector<double>(kDimension, 1.0));
-  if (initial_step > 0.0) opt.set_initial_step(initial_step);
-  if (population > 0) opt.set_population(population);
-  opt.set_maxeval(budget);
-  opt.set_stopval(-std::numeric_limits<double>::infinity());
-  opt.set_min_objective([](const std::vector<double>& x, std::vector<double>&,
-                           void* data) { return (*static_cast<Objective*>(data))(x); },
-                        &objective);
-  double value = 0.0;
-  try {
-    (void)opt.optimize(u, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // the search stalled; keep what it found
-  } catch (const nlopt::forced_stop&) {
-  }
 }
 
 }  // namespace
@@ -286,12 +263,12 @@ FalsificationResult falsify(const MissionConfig& scenario, const FalsificationOp
     std::vector<double> u(kDimension, 0.5);
     nlopt::srand(options.seed);
     stop_at = global_budget;
-    minimise(nlopt::GN_CRS2_LM, u, global_budget, 0.0, evaluate, population);
+    minimise_on_unit_cube(nlopt::GN_CRS2_LM, u, global_budget, 0.0, evaluate, population);
     result.global_evaluations = result.evaluations;
     stop_at = budget;
     if (result.evaluations < budget) {
       std::vector<double> best = u_of_best;
-      minimise(nlopt::LN_COBYLA, best, budget - result.evaluations, kPolishStep, evaluate);
+      minimise_on_unit_cube(nlopt::LN_COBYLA, best, budget - result.evaluations, kPolishStep, evaluate);
     }
   } else {
     // COBYLA (derivative-free, bounded, works from n + 1 evaluations) from seeded starting points.
@@ -303,7 +280,7 @@ FalsificationResult falsify(const MissionConfig& scenario, const FalsificationOp
       }
       const int remaining = budget - result.evaluations;
       const int share = k + 1 == options.restarts ? remaining : std::max(2, remaining / (options.restarts - k));
-      minimise(nlopt::LN_COBYLA, u, share, 0.25, evaluate);
+      minimise_on_unit_cube(nlopt::LN_COBYLA, u, share, 0.25, evaluate);
     }
   }
   result.worst_case = apply_falsification_point(base, options.space, result.best);

@@ -1,0 +1,46 @@
+# `trady verify MODEL … --out DIR` finds a counterexample and writes it as a run file; `trady simulate
+# MODEL --run FILE` replays it to the same violation (the same robustness, printed the same way).
+#
+#   cmake -DTRADY=<binary> -DDIR=<dir> -DMODEL=<name> -DSPEC=<formula> -DMODE=<properties|runs>
+#         -DFILE=<counterexample.yaml|worst_1.yaml> [-DEXTRA=<a|b|…>] -P replay_counterexample.cmake
+
+file(REMOVE_RECURSE "${DIR}")
+string(REPLACE "|" ";" extra "${EXTRA}")
+if(MODE STREQUAL "properties")
+  set(mode --properties --cases 30)
+else()
+  set(mode --runs 20)
+endif()
+execute_process(COMMAND "${TRADY}" verify ${MODEL} --spec "${SPEC}" ${mode} ${extra} --out "${DIR}"
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 1)
+  message(FATAL_ERROR "verify exited with ${code}, expected 1 (a failing spec)\n${out}\n${err}")
+endif()
+if(NOT out MATCHES "replay: trady simulate ${MODEL} --run '([^']+)'")
+  message(FATAL_ERROR "verify printed no replay command\n${out}")
+endif()
+set(run_file "${CMAKE_MATCH_1}")
+if(NOT run_file STREQUAL "${DIR}/${FILE}")
+  message(FATAL_ERROR "the run file is ${run_file}, expected ${DIR}/${FILE}")
+endif()
+if(MODE STREQUAL "properties")
+  string(REGEX MATCH "\\(robustness ([^)]+)\\)" found "${out}")
+else()
+  string(REGEX MATCH "[ ](-[0-9a-z.+-]+)[ ]+[0-9]+\n  run statuses" found "${out}")
+endif()
+set(robustness "${CMAKE_MATCH_1}")
+if(robustness STREQUAL "")
+  message(FATAL_ERROR "no robustness in the output of verify\n${out}")
+endif()
+execute_process(COMMAND "${TRADY}" simulate ${MODEL} --run "${run_file}"
+                RESULT_VARIABLE code OUTPUT_VARIABLE replay ERROR_VARIABLE err)
+if(NOT code EQUAL 1)
+  message(FATAL_ERROR "the replay exited with ${code}, expected 1 (the spec fails)\n${replay}\n${err}")
+endif()
+string(FIND "${replay}" " NO     ${robustness} " at)
+if(at EQUAL -1)
+  string(FIND "${replay}" "${robustness}" at)
+endif()
+if(at EQUAL -1)
+  message(FATAL_ERROR "the replay does not reproduce robustness ${robustness}\n${replay}")
+endif()
