@@ -1,5 +1,7 @@
 #include "deploy_command.hpp"
 
+#include "model_files.hpp"
+
 #include <csignal>
 #include <filesystem>
 #include <memory>
@@ -117,6 +119,9 @@ nlohmann::json report_json(const ExecutorReport& r, const DeployConfig& deploy) 
   const CycleStatistics& s = r.statistics;
   return {{"outcome", to_string(r.outcome)},
           {"message", r.message},
+          {"violated_spec", r.violated_spec},
+          {"spec_robustness", r.spec_robustness},
+          {"spec_violation_time_s", r.spec_violation_time_s},
           {"backend", to_string(deploy.backend)},
           {"realtime", deploy.realtime},
           {"final_location", r.final_location},
@@ -165,6 +170,12 @@ CLI::App* add_deploy_command(CLI::App& app, DeployCommandOptions& options) {
                 "Print the deployment configuration (defaults or --config) "
                 "as YAML and exit");
   sub->add_flag("--quiet", options.quiet, "No progress on stderr");
+  sub->add_option("--spec", options.specs,
+                  "A safety spec in past-time STL (H, O, S), monitored every cycle; a violation is logged and starts "
+                  "the controlled descent (repeatable), e.g. 'H[0, 1] pair.position_m.z > 0.2'")
+      ->type_name("FORMULA");
+  sub->add_option("--spec-file", options.spec_file, "Safety specs, one per line ('#' starts a comment)")
+      ->type_name("FILE");
   sub->add_option_function<std::uint64_t>(
       "--seed", [&options](const std::uint64_t& seed) { options.overrides.seed = seed; },
       "Override the scenario's seed (the simulated plant's noise and gusts)");
@@ -189,6 +200,21 @@ int run_deploy_command(const DeployCommandOptions& options, std::ostream& out, s
   ScenarioOverrides overrides = options.overrides;
   overrides.semantics = GuardSemantics::kSampled;
   const MissionConfig mission = load_mission_config(options.scenario_path, overrides);
+  // The safety specs are checked before any device or output is touched (past-time, known names).
+  std::vector<std::string> specs = options.specs;
+  if (!options.spec_file.empty()) {
+    for (const auto& [line, text] : read_spec_file(options.spec_file)) specs.push_back(text);
+  }
+  if (!specs.empty()) {
+    const HybridAutomaton automaton = make_mission(mission);
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+      try {
+        (void)specs::OnlineMonitor(specs::Spec::parse(specs[k], automaton));
+      } catch (const specs::SpecError& e) {
+        throw std::invalid_argument("safety spec " + std::to_string(k + 1) + ": " + e.what());
+      }
+    }
+  }
   deploy.validate(mission);
   const bool hardware = deploy.backend == HalBackend::kSerial || deploy.backend == HalBackend::kPwm;
   deploy.executor.simulated_sensor_model = !hardware;
@@ -249,6 +275,7 @@ int run_deploy_command(const DeployCommandOptions& options, std::ostream& out, s
       break;
     }
   }
+  deploy.executor.safety_specs = specs;
   MissionExecutor executor(mission, deploy.executor, std::move(escs), std::move(servos), std::move(state), *clock);
   executor.set_world(world, sensor_random);
   if (log.is_open()) executor.set_log(&log);

@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +30,8 @@ struct DeployCommandOptions {
   bool realtime = false;  ///< overrides hal.realtime when set
   bool print_config = false;
   bool quiet = false;
+  std::vector<std::string> specs;  ///< --spec: safety specs (past-time STL) monitored every cycle
+  std::string spec_file;           ///< --spec-file: more of them, one per line
 };
 
 CLI::App* add_deploy_command(CLI::App& app, DeployCommandOptions& options);

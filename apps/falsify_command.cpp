@@ -66,6 +66,10 @@ CLI::App* add_falsify_command(CLI::App& app, FalsifyCommandOptions& options) {
       ->capture_default_str();
   sub->add_option("--plan", options.plan_path, "A model: what is searched (YAML); default: every parameter's range")
       ->type_name("FILE");
+  sub->add_option("--minimise", options.minimise,
+                  "A model: after a counterexample, the smallest value of this dimension (e.g. input[0].impulse_ns) "
+                  "that still violates the spec, by bisection")
+      ->type_name("DIM");
   sub->add_option_function<double>(
          "--end-time", [&options](const double& t) { options.end_time_s = t; },
          "A model: the end time of every run [s] (default: the model's)")
@@ -120,6 +124,7 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out,
     m.evaluations = options.evaluations;
     m.global_share = options.global_share;
     m.seed = options.seed;
+    m.minimise = options.minimise;
     return run_model_falsify(*model, m, out, err);
   }
   const MissionConfig base = load_mission_config(options.scenario_path, ScenarioOverrides{});

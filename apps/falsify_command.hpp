@@ -29,6 +29,7 @@ struct FalsifyCommandOptions {
   std::string output_directory;      ///< empty: print only
   bool no_plots = false;             ///< with --out: no gnuplot figure (the trace table is still written)
   std::string plan_path;             ///< a model: what is searched (model_files.hpp)
+  std::string minimise;              ///< a model: the dimension whose smallest violating value is wanted
   std::optional<double> end_time_s;  ///< a model: the end time of every run
 };
 

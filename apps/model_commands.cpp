@@ -296,6 +296,7 @@ int run_model_falsify(const Model& model, const ModelCommandOptions& options, st
   f.global_share = options.global_share;
   f.seed = options.seed;
   f.end_time_s = options.end_time_s;
+  if (!options.minimise.empty()) f.minimise_dimension = options.minimise;
   const ModelFalsificationResult r = falsify_model(model, specs[0], plan_of(model, options), f);
   out << "falsification of '" << r.spec << "' on " << model.name << " over " << join(r.dimensions) << ":\n";
   out << "  " << r.evaluations << " runs (" << r.global_evaluations << " global CRS2-LM, then COBYLA), seed "
@@ -305,8 +306,16 @@ int run_model_falsify(const Model& model, const ModelCommandOptions& options, st
   out << "  at parameters: " << parameters_text(model, r.best.parameters) << '\n';
   out << "     inputs:     " << inputs_text(r.best.inputs) << '\n';
   const bool falsified = r.best_robustness < 0.0;
+  if (r.boundary) {
+    out << "  smallest violating " << r.boundary->dimension << ": " << format_number(r.boundary->violating)
+        << " (robustness " << format_number(r.boundary->robustness) << "); it holds at "
+        << format_number(r.boundary->holding) << " (" << r.boundary->evaluations << " more runs, bisection)\n";
+  } else if (!options.minimise.empty()) {
+    out << "  no counterexample, so no smallest violating " << options.minimise << '\n';
+  }
+  const RunDraw& shown = r.boundary ? r.boundary->draw : r.best;
   const auto file =
-      write_counterexample(model, options, r.best, r.spec, falsified ? "counterexample.yaml" : "worst_case.yaml",
+      write_counterexample(model, options, shown, r.spec, falsified ? "counterexample.yaml" : "worst_case.yaml",
                            "the lowest robustness `trady falsify " + model.name + "` found");
   out << "  " << (falsified ? "counterexample" : "no counterexample; the closest run") << " written to "
       << file.string() << "\n  replay: " << replay_command(model, file, r.spec) << '\n';

@@ -38,6 +38,7 @@ struct ModelCommandOptions {
   // falsify
   int evaluations = 100;
   double global_share = 0.75;
+  std::string minimise;  ///< the dimension whose smallest violating value is wanted
 };
 
 /// `trady simulate MODEL`: one run (defaults, --param, or --run FILE), its events and each spec's

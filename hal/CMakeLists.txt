@@ -21,7 +21,7 @@ trady_add_library(hal
     src/split_esc_bank.cpp
     src/udp_state_source.cpp
     ${TRADY_HAL_SERIAL_SOURCES}
-  PUBLIC_DEPS trady::robot trady::hal_protocols trady::scenarios
+  PUBLIC_DEPS trady::robot trady::hal_protocols trady::scenarios trady::specs
   PRIVATE_DEPS Threads::Threads)
 
 add_subdirectory(emulators)

@@ -6,6 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/dynamics/rigid_coupling.hpp"
 
 namespace trady::hal {
@@ -40,6 +41,8 @@ const char* to_string(ExecutorOutcome outcome) noexcept {
       return "end_time";
     case ExecutorOutcome::kWatchdog:
       return "watchdog";
+    case ExecutorOutcome::kSpecViolation:
+      return "spec_violation";
     case ExecutorOutcome::kStopped:
       return "stopped";
     case ExecutorOutcome::kArmingRefused:
@@ -176,6 +179,10 @@ MissionExecutor::MissionExecutor(const MissionConfig& mission, ExecutorConfig co
   for (int i = 0; i < L::kRotors; ++i) last_thrust_[static_cast<std::size_t>(i)] = onboard_.discrete[L::kCommands + i];
   servo_state_[static_cast<std::size_t>(DockingServo::kMagnet)].target_raw = config_.servos.magnet_unlock_raw;
   servo_state_[static_cast<std::size_t>(DockingServo::kPegs)].target_raw = config_.servos.pegs_unlock_raw;
+  // Bad specs fail here, before anything is armed (SpecError: the column and what was expected).
+  for (const std::string& text : config_.safety_specs) {
+    monitors_.emplace_back(specs::Spec::parse(text, *automaton_));
+  }
 }
 
 void MissionExecutor::set_world(SimulatedWorld* world, std::mt19937_64* sensor_random) noexcept {
@@ -381,6 +388,32 @@ void MissionExecutor::handle_fired(ExecutorReport& report) {
   }
 }
 
+bool MissionExecutor::monitor_specs(ExecutorReport& report, std::size_t events_before) noexcept {
+  // One sample per cycle: the onboard state after the cycle's instant, tagged with the last jump
+  // the instant took (so event(label) sees it).
+  specs::SpecSample sample{now_mission_s_, onboard_.location, &onboard_.state, &onboard_.discrete, -1};
+  if (record_.events.size() > events_before) sample.edge = static_cast<int>(record_.events.back().edge);
+  try {
+    for (std::size_t k = 0; k < monitors_.size(); ++k) {
+      const double rho = monitors_[k].update(sample);
+      if (rho < 0.0) {
+        report.outcome = ExecutorOutcome::kSpecViolation;
+        report.violated_spec = config_.safety_specs[k];
+        report.spec_robustness = rho;
+        report.spec_violation_time_s = now_mission_s_;
+        report.message = "safety spec '" + config_.safety_specs[k] + "' violated in " + location_name() +
+                         " (robustness " + format_number(rho) + ")";
+        return false;
+      }
+    }
+  } catch (const std::exception& e) {  // only std::bad_alloc can come from a monitor
+    report.outcome = ExecutorOutcome::kSpecViolation;
+    report.message = std::string("safety spec monitoring failed: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
 void MissionExecutor::advance_unmeasured(double dt) {
   const Location& loc = automaton_->location(onboard_.location);
   xdot_.resize(onboard_.state.size());  // allocates only when the dimension changes
@@ -563,6 +596,7 @@ ExecutorReport MissionExecutor::run() noexcept {
       }
       // The instant, as the core defines it: the first one settles, then the guard sample (its
       // edge's actions become servo commands), then the control tick and the urgent edges it enabled.
+      const std::size_t events_before = record_.events.size();
       StepOutcome step = k == 0 ? stepper_.begin(onboard_) : StepOutcome{};
       if (step.ok() && due.sample) {
         poll_servos(report);
@@ -575,6 +609,11 @@ ExecutorReport MissionExecutor::run() noexcept {
         report.outcome = ExecutorOutcome::kAutomatonError;
         report.message = step.stop->message;
         safety(now_mission_s_, report.message);
+        break;
+      }
+      if (!monitors_.empty() && !monitor_specs(report, events_before)) {
+        safety(now_mission_s_, report.message + ": controlled descent");
+        descend_after = true;
         break;
       }
       std::array<double, L::kRotors> thrust{};

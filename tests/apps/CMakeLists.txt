@@ -303,3 +303,16 @@ foreach(mode properties runs)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_counterexample.cmake)
   set_tests_properties(cli_replay_model_counterexample_${mode} PROPERTIES LABELS "cli" TIMEOUT 120)
 endforeach()
+
+# The HAL monitors safety specs online: the emulated flight breaks "never in docking" on purpose,
+# logs it and descends; a spec with a future operator is refused before anything is written.
+set(deploy_spec_dir ${CMAKE_CURRENT_BINARY_DIR}/deploy_spec)
+trady_add_cli_test(deploy_emulated_spec_violation_descends
+                   ARGS "deploy|--hal|emulated|--quiet|--spec|!in(docking)|--out|${deploy_spec_dir}" EXIT 4
+                   REGEX "outcome: spec_violation — safety spec '!in\\(docking\\)' violated in docking \\(robustness -inf\\)\nfinal location: docking, disarmed"
+                   CLEAN_DIR ${deploy_spec_dir} JSON_FILES ${deploy_spec_dir}/report.json TIMEOUT 120)
+set(deploy_bad_spec_dir ${CMAKE_CURRENT_BINARY_DIR}/deploy_bad_spec)
+trady_add_cli_test(deploy_future_spec_refused
+                   ARGS "deploy|--hal|emulated|--quiet|--spec|G[0, 1](pair.position_m.z > 0)|--out|${deploy_bad_spec_dir}"
+                   EXIT 2 REGEX "safety spec 1: spec at column 1: an online monitor sees only the past"
+                   CLEAN_DIR ${deploy_bad_spec_dir} ABSENT ${deploy_bad_spec_dir})

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "sil_rig.hpp"
@@ -99,6 +100,41 @@ TEST(MissionExecutor, SoftwareInTheLoopTakesTheSimulatorsJumps) {
   EXPECT_EQ(report.refused_releases, 0);
   EXPECT_EQ(report.statistics.deadline_misses, 0);  // the simulated clock waits for the work
   for (double t : rig.escs->last_thrusts()) EXPECT_EQ(t, 0.0);
+}
+
+TEST(MissionExecutor, ASafetySpecViolatedOnPurposeStartsTheDescent) {
+  // GIVEN the spec "never in docking", which the default mission breaks on purpose WHEN it flies
+  // THEN the first cycle in docking logs the violation with its robustness, and the executor
+  // descends to idle and disarms.
+  ExecutorConfig config = quick();
+  config.safety_specs = {"H[0, 1](pair.position_m.z < 100 | female.position_m.z < 100)", "!in(docking)"};
+  SilRig rig(sampled_default(), config);
+  const ExecutorReport report = rig.executor->run();
+  ASSERT_EQ(report.outcome, ExecutorOutcome::kSpecViolation) << report.message;
+  EXPECT_EQ(report.violated_spec, "!in(docking)");
+  EXPECT_EQ(report.spec_robustness, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(report.final_location, "docking");
+  // The violation is the first cycle after the jump into docking.
+  double entered = -1.0;
+  for (const auto& e : report.events) {
+    if (report.location_names[e.to] == "docking") {
+      entered = e.time_s;
+      break;
+    }
+  }
+  ASSERT_GE(entered, 0.0);
+  EXPECT_NEAR(report.spec_violation_time_s, entered, sampled_default().controllers.control_period_s + 1e-9);
+  EXPECT_GT(report.idle_reached_s, report.spec_violation_time_s);
+  EXPECT_TRUE(report.disarmed);
+  for (double t : rig.escs->last_thrusts()) EXPECT_EQ(t, 0.0);
+}
+
+TEST(MissionExecutor, ASafetySpecWithAFutureOperatorIsRefusedBeforeArming) {
+  ExecutorConfig config = quick();
+  config.safety_specs = {"G[0, 1](pair.position_m.z > 0)"};
+  EXPECT_THROW(SilRig(sampled_default(), config), specs::SpecError);
+  config.safety_specs = {"H(pair.position_m.zz > 0)"};
+  EXPECT_THROW(SilRig(sampled_default(), config), specs::SpecError);
 }
 
 TEST(MissionExecutor, WatchdogDrainsToIdleAndDisarms) {

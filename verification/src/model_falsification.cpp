@@ -150,6 +150,49 @@ ModelFalsificationResult falsify_model(const Model& model, const std::string& sp
     std::vector<double> best = u_of_best;
     minimise_on_unit_cube(nlopt::LN_COBYLA, best, budget - result.evaluations, 0.05, evaluate);
   }
+  if (options.minimise_dimension && result.best_robustness < 0.0) {
+    const auto axis = std::find(result.dimensions.begin(), result.dimensions.end(), *options.minimise_dimension);
+    if (axis == result.dimensions.end()) {
+      std::string list;
+      for (const auto& d : result.dimensions) list += (list.empty() ? "" : ", ") + d;
+      throw std::invalid_argument("falsification: no searched dimension '" + *options.minimise_dimension +
+                                  "'; the dimensions are: " + list);
+    }
+    const auto k = static_cast<std::size_t>(axis - result.dimensions.begin());
+    const Axis& a = space.axes[k];
+    ViolationBoundary b;
+    b.dimension = *options.minimise_dimension;
+    std::vector<double> u = u_of_best;
+    double lo = 0.0;  // in u; satisfied there unless the lower end already violates
+    double hi = u_of_best[k];
+    b.draw = result.best;
+    b.robustness = result.best_robustness;
+    u[k] = 0.0;
+    const double at_lower = robustness(space.at(u));
+    ++b.evaluations;
+    if (at_lower < 0.0) {
+      hi = 0.0;
+      b.draw = space.at(u);
+      b.robustness = at_lower;
+    } else {
+      while (b.evaluations < options.boundary_evaluations) {
+        u[k] = 0.5 * (lo + hi);
+        const RunDraw d = space.at(u);
+        const double r = robustness(d);
+        ++b.evaluations;
+        if (r < 0.0) {
+          hi = u[k];
+          b.draw = d;
+          b.robustness = r;
+        } else {
+          lo = u[k];
+        }
+      }
+    }
+    b.violating = a.lo + hi * (a.hi - a.lo);
+    b.holding = a.lo + (at_lower < 0.0 ? hi : lo) * (a.hi - a.lo);
+    result.boundary = std::move(b);
+  }
   return result;
 }
 

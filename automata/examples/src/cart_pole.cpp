@@ -106,8 +106,11 @@ double swing_up_force(const CartPoleParameters& p, double jp, ConstStateRef s) {
   const double sn = std::sin(s[2]);
   const double omega = s[3];
   const double energy = 0.5 * jp * omega * omega + m * p.gravity_mps2 * l * (c - 1.0);  // [J], ≤ 0 below the top
-  // sgn(ω cos θ) with sgn(0) = +1, so that the pole at rest at the bottom gets a push.
-  const double sign = omega * c >= 0.0 ? 1.0 : -1.0;
+  // sgn(ω cos θ), smoothed over |ω cos θ| ≲ 0.05 rad/s and biased so that the pole at rest at the
+  // bottom gets a push (as sgn(0) = +1 would). The discontinuous sign makes a sliding surface on
+  // which an adaptive integrator can fail its error test at h_min (a campaign found one run).
+  constexpr double kSmoothing = 0.05;  // [rad/s]
+  const double sign = std::tanh((omega * c + 0.5 * kSmoothing) / kSmoothing);
   // dE/dt = −m l ω cos θ ẍ, so ẍ = k_E E sgn(ω cos θ) gives dE/dt = m l k_E |E| |ω cos θ| ≥ 0 for E < 0.
   const double a = p.energy_gain * energy * sign - p.centering_stiffness * s[0] - p.centering_damping * s[1];
   // The pole's equation m l cos θ ẍ + (4/3) m l² θ̈ = m g l sin θ gives θ̈ for ẍ = a; the cart's

@@ -44,6 +44,7 @@
 #include "trady/hal/simulated_world.hpp"
 #include "trady/hal/state_source.hpp"
 #include "trady/robot/mission.hpp"
+#include "trady/specs/spec.hpp"
 
 namespace trady::hal {
 
@@ -81,6 +82,10 @@ struct ExecutorConfig {
   /// emitted action without a binding refuses arming; a binding of an action the automaton never
   /// emits is a configuration error.
   std::map<std::string, ActionCommand> actions = default_action_bindings();
+  /// Safety specs in past-time STL (H, O, S; no future operator), monitored every control cycle on
+  /// the onboard state: the first cycle where one's robustness is negative logs it and starts the
+  /// controlled descent (ExecutorOutcome::kSpecViolation). `trady deploy --spec-file FILE`.
+  std::vector<std::string> safety_specs;
 
   /// @throws std::invalid_argument naming the key and its allowed range.
   void validate(const MissionConfig& mission) const;
@@ -94,6 +99,7 @@ enum class ExecutorOutcome {
   kArmingRefused,   ///< never armed (see message)
   kDeviceFailure,   ///< a device could not be configured, activated or written
   kAutomatonError,  ///< a reset or control tick failed (idle, disarmed)
+  kSpecViolation,   ///< a safety spec's robustness went negative: controlled descent, disarmed
 };
 const char* to_string(ExecutorOutcome outcome) noexcept;
 
@@ -126,6 +132,10 @@ struct ExecutorReport {
   bool disarmed = false;
   /// Mission time of the watchdog's trigger, and of the last fresh state before it (−1: never).
   double watchdog_time_s = -1.0;
+  /// For kSpecViolation: the spec, its robustness and the mission time of the cycle that broke it.
+  std::string violated_spec;
+  double spec_robustness = 0.0;
+  double spec_violation_time_s = -1.0;
   double last_fresh_state_s = -1.0;
   /// Mission time at which every rotor was at idle during the descent (−1: no descent).
   double idle_reached_s = -1.0;
@@ -178,6 +188,8 @@ class MissionExecutor {
   /// what no sensor measures — the clocks ẋ = 1 and the zero-flow latches; the measured components
   /// are overwritten at the next cycle, and a simulated world reports its clocks too).
   void advance_unmeasured(double dt);
+  /// Feeds this cycle's sample to every safety monitor; false (report filled) on a violation.
+  bool monitor_specs(ExecutorReport& report, std::size_t events_before) noexcept;
   void command_servo(DockingServo servo, bool lock, const std::string& requested_by, ExecutorReport& report);
   void poll_servos(ExecutorReport& report);
   void update_servo_latch();
@@ -194,9 +206,10 @@ class MissionExecutor {
   ExecutorConfig config_;
   MissionModels models_;
   std::shared_ptr<const HybridAutomaton> automaton_;
-  SimulationOptions semantics_;  ///< sampled guard semantics at the guard period
-  InputTimeline inputs_;         ///< the scenario's inputs, applied at their instants
-  SimulationResult record_;      ///< events, warnings, counters, written by stepper_
+  SimulationOptions semantics_;                 ///< sampled guard semantics at the guard period
+  InputTimeline inputs_;                        ///< the scenario's inputs, applied at their instants
+  SimulationResult record_;                     ///< events, warnings, counters, written by stepper_
+  std::vector<specs::OnlineMonitor> monitors_;  ///< one per config_.safety_specs
   DiscreteStepper stepper_;
   std::size_t handled_events_ = 0;
   StateVector xdot_;  ///< advance_unmeasured's flow buffer

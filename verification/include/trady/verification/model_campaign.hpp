@@ -159,6 +159,22 @@ struct ModelFalsificationOptions {
   double global_share = 0.75;  ///< of them for GN_CRS2_LM; the rest polish the best with LN_COBYLA
   std::uint64_t seed = 1;
   std::optional<double> end_time_s;
+  /// After a counterexample is found: the smallest value of this dimension (one of
+  /// ModelFalsificationResult::dimensions) that still violates the spec, the others held at the
+  /// counterexample's values, by bisection between the dimension's lower end and the
+  /// counterexample (it assumes one crossing on that segment; `boundary_evaluations` runs).
+  std::optional<std::string> minimise_dimension;
+  int boundary_evaluations = 40;
+};
+
+/// The boundary of the violation along one dimension (ModelFalsificationOptions::minimise_dimension).
+struct ViolationBoundary {
+  std::string dimension;
+  double violating = 0.0;  ///< the smallest value found that violates
+  double holding = 0.0;  ///< the largest value found below it that satisfies (= violating when the lower end violates)
+  RunDraw draw;          ///< the run at `violating`
+  double robustness = 0.0;  ///< there
+  int evaluations = 0;
 };
 
 struct ModelFalsificationResult {
@@ -168,8 +184,9 @@ struct ModelFalsificationResult {
   RunDraw best;                     ///< where
   int evaluations = 0;
   int global_evaluations = 0;
-  std::vector<std::string> dimensions;  ///< what was searched: parameter names, "input[k].time_s", arguments
-  std::vector<double> history;          ///< robustness per evaluation
+  std::vector<std::string> dimensions;        ///< what was searched: parameter names, "input[k].time_s", arguments
+  std::vector<double> history;                ///< robustness per evaluation
+  std::optional<ViolationBoundary> boundary;  ///< when asked for and a counterexample was found
 };
 
 /// Minimises the spec's robustness over every searchable value of the plan (parameters with a

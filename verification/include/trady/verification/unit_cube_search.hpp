@@ -19,9 +19,9 @@ void minimise_on_unit_cube(nlopt::algorithm algorithm, std::vector<double>& u, i
   if (initial_step > 0.0) opt.set_initial_step(initial_step);
   if (population > 0) opt.set_population(population);
   opt.set_maxeval(budget);
-  opt.set_min_objective(
-      [](const std::vector<double>& x, std::vector<double>&, void* data) { return (*static_cast<Objective*>(data))(x); },
-      &objective);
+  opt.set_min_objective([](const std::vector<double>& x, std::vector<double>&,
+                           void* data) { return (*static_cast<Objective*>(data))(x); },
+                        &objective);
   double value = 0.0;
   try {
     (void)opt.optimize(u, value);

@@ -24,9 +24,10 @@ struct CartPoleParameters {
   double force_limit_n = 50.0;           ///< u_max: |u| ≤ u_max in both locations; declared parameter in [20, 100]
   double theta0_rad = std::numbers::pi;  ///< initial angle (cart at rest at x = 0); declared in [−π, π]
 
-  /// Swing-up: desired cart acceleration a = k_E E sgn(ω cos θ) − k_x x − k_v v [m/s²] with E the
-  /// pole's energy relative to the upright at rest (negative below it) and sgn(0) = +1, realised
-  /// by collocated feedback linearisation and saturated at u_max.
+  /// Swing-up: desired cart acceleration a = k_E E s(ω cos θ) − k_x x − k_v v [m/s²] with E the
+  /// pole's energy relative to the upright at rest (negative below it) and s a smoothed sgn,
+  /// tanh((y + ε/2)/ε) with ε = 0.05 rad/s (s(0) > 0 starts the swing from rest), realised by
+  /// collocated feedback linearisation and saturated at u_max.
   double energy_gain = 8.0;          ///< k_E [m/s² per J], > 0
   double centering_stiffness = 1.0;  ///< k_x [1/s²], ≥ 0
   double centering_damping = 1.5;    ///< k_v [1/s], ≥ 0
