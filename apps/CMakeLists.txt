@@ -18,6 +18,7 @@ add_executable(trady
   falsify_command.cpp
   campaign_mpi.cpp
   model_commands.cpp
+  interrupts.cpp
   model_files.cpp)
 trady_warnings(trady)
 target_compile_definitions(trady PRIVATE TRADY_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,9 @@
 #include "falsify_command.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <optional>
+
 #include "model_commands.hpp"
 
 #include <cstdio>
@@ -115,7 +119,13 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out)
 }
 
 int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  if (const Model* model = model_named(options.scenario_path)) {
+  // A formula instead of the mission's named specs: the mission as a model around the scenario.
+  // (A bare word is a named spec, so that a misspelt one is reported as such.)
+  const bool formula = std::any_of(options.spec.begin(), options.spec.end(),
+                                   [](char c) { return std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_'; });
+  std::optional<Model> scenario;
+  if (formula && model_named(options.scenario_path) == nullptr) scenario = scenario_model(options.scenario_path);
+  if (const Model* model = scenario ? &*scenario : model_named(options.scenario_path)) {
     ModelCommandOptions m;
     m.specs = {options.spec};
     m.plan_path = options.plan_path;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "gnuplot_text.hpp"
+#include "interrupts.hpp"
 #include "mission_outputs.hpp"
 #include "model_files.hpp"
 #include "run_warnings.hpp"
@@ -15,6 +16,8 @@
 #include "trady/automata/text_format.hpp"
 #include "trady/automata/trace_io.hpp"
 #include "trady/examples/registry.hpp"
+#include "trady/robot/mission_model.hpp"
+#include "trady/scenarios/scenario.hpp"
 #include "trady/specs/spec.hpp"
 #include "trady/verification/model_properties.hpp"
 
@@ -22,6 +25,7 @@ namespace trady::cli {
 namespace {
 
 constexpr int kExitSpecFailed = 1;
+constexpr int kExitInterrupted = 5;  // as `trady deploy` stopped by a signal
 
 // The specs of --spec and --spec-file, each checked against the model's default automaton; an
 // error names where the spec came from.
@@ -80,12 +84,17 @@ std::string inputs_text(const InputTimeline& inputs) {
   return s.empty() ? "(none)" : s;
 }
 
-// Where a counterexample goes: --out, or a fresh directory under the system's temporary one.
+// Where a command's counterexamples go: --out, or one fresh directory under the system's temporary
+// one (made at the first counterexample, shared by the others).
 std::filesystem::path counterexample_directory(const ModelCommandOptions& options) {
   if (!options.output_directory.empty()) return options.output_directory;
-  std::string pattern = (std::filesystem::temp_directory_path() / "trady-XXXXXX").string();
-  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory " + pattern);
-  return pattern;
+  static std::string made;
+  if (made.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "trady-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory " + pattern);
+    made = pattern;
+  }
+  return made;
 }
 
 std::string replay_command(const Model& model, const std::filesystem::path& file, const std::string& spec) {
@@ -124,12 +133,17 @@ const ModelRegistry& command_models() {
   static const ModelRegistry registry = [] {
     ModelRegistry r;
     examples::register_examples(r);
+    r.add(mission_model(default_scenario()));  // the embedded default scenario; a scenario file: scenario_model()
     return r;
   }();
   return registry;
 }
 
 const Model* model_named(const std::string& argument) { return command_models().find(argument); }
+
+Model scenario_model(const std::string& path) {
+  return path.empty() ? *command_models().find("mission") : mission_model(load_scenario(path), "mission");
+}
 
 int run_model_simulate(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
   RunDraw draw;
@@ -152,7 +166,8 @@ int run_model_simulate(const Model& model, const ModelCommandOptions& options, s
       << automaton.location(run.result.final_location).name << " after " << run.result.events.size() << " jump"
       << (run.result.events.size() == 1 ? "" : "s") << '\n';
   out << "parameters: " << parameters_text(model, draw.parameters) << '\n';
-  out << "inputs:     " << inputs_text(draw.inputs) << '\n';
+  out << "inputs:     " << inputs_text(draw.inputs) << (model.base_inputs ? " (besides the model's own)" : "") << '\n';
+  if (draw.seed != 0) out << "seed:       " << draw.seed << '\n';
   if (!run.result.message.empty()) out << "message:    " << run.result.message << '\n';
   if (!run.result.events.empty()) {
     out << '\n';
@@ -222,7 +237,15 @@ int run_model_verify(const Model& model, const ModelCommandOptions& options, std
     c.jobs = options.jobs;
     c.end_time_s = options.end_time_s;
     if (options.theta) c.sprt = SprtOptions{*options.theta};
-    const ModelCampaignResult r = run_model_campaign(model, specs, plan_of(model, options), c);
+    const CampaignPlan plan = plan_of(model, options);
+    const InterruptRequests interrupts;  // Ctrl-C: no new run starts; the finished ones are reported
+    c.stop_requested = [] { return InterruptRequests::requested(); };
+    const ModelCampaignResult r = run_model_campaign(model, specs, plan, c);
+    if (r.interrupted) {
+      err << "trady: interrupted: " << r.records.size() << " of " << r.runs
+          << " runs finished; the report and runs.csv cover those\n";
+      code = kExitInterrupted;
+    }
     out << "campaign of " << model.name << ": " << r.records.size() << " runs, seed " << r.seed << ", "
         << format_fixed(r.wall_time_s, 2) << " s (" << format_fixed(r.records.size() / std::max(r.wall_time_s, 1e-9), 1)
         << " runs/s)\n";
@@ -262,7 +285,7 @@ int run_model_verify(const Model& model, const ModelCommandOptions& options, std
       out << "  spec " << k + 1 << " fails in " << s.runs - s.satisfied << " run"
           << (s.runs - s.satisfied == 1 ? "" : "s") << "; the worst (run " << s.worst_run << ") is " << file.string()
           << "\n  replay: " << replay_command(model, file, s.spec) << '\n';
-      code = kExitSpecFailed;
+      if (code == 0) code = kExitSpecFailed;
     }
     if (!options.output_directory.empty()) {
       std::string csv = "index,status,final_time_s,jumps";

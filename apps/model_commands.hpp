@@ -16,6 +16,9 @@ namespace trady::cli {
 const ModelRegistry& command_models();
 /// The model the positional argument names, or nullptr (then it is a scenario path).
 const Model* model_named(const std::string& argument);
+/// The mission as a model around a scenario file (empty: the embedded default, model "mission").
+/// @throws ScenarioError for a bad file.
+Model scenario_model(const std::string& path);
 
 /// What the model commands read from the command line.
 struct ModelCommandOptions {
@@ -46,7 +49,8 @@ struct ModelCommandOptions {
 int run_model_simulate(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err);
 /// `trady verify MODEL`: --properties (stateful property test of the specs) and/or --runs N (a
 /// campaign). Exit 0 when every spec held on every case and run; 1 when one failed (its shrunk or
-/// worst run is written as a run file, with the command that replays it).
+/// worst run is written as a run file, with the command that replays it); 5 when SIGINT or SIGTERM
+/// stopped the campaign (no new run starts; the finished runs are reported and written).
 int run_model_verify(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err);
 /// `trady falsify MODEL --spec F`: minimise F's robustness over the plan. Exit 0 when no
 /// counterexample was found; 1 when one was (written as a run file, with the replay command).

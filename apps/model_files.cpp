@@ -161,7 +161,7 @@ CampaignPlan read_plan_file(const std::string& path, const Model& model) {
 
 RunFile read_run_file(const std::string& path, const Model& model) {
   const YAML::Node root = load(path);
-  only_keys(path, root, {"model", "parameters", "inputs", "end_time_s", "specs"}, "run file");
+  only_keys(path, root, {"model", "parameters", "inputs", "seed", "end_time_s", "specs"}, "run file");
   RunFile run;
   run.model = root["model"] ? root["model"].as<std::string>() : model.name;
   if (run.model != model.name) {
@@ -212,6 +212,13 @@ RunFile read_run_file(const std::string& path, const Model& model) {
     }
   }
   if (const YAML::Node t = root["end_time_s"]) run.end_time_s = number(path, t, "end_time_s");
+  if (const YAML::Node s = root["seed"]) {
+    try {
+      run.draw.seed = s.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+      fail_at(path, s, "seed: expected an unsigned 64-bit integer, got '" + s.Scalar() + "'");
+    }
+  }
   if (const YAML::Node s = root["specs"]) {
     if (!s.IsSequence()) fail_at(path, s, "specs: expected a list of formulas");
     for (const auto& f : s) run.specs.push_back(f.as<std::string>());
@@ -245,6 +252,7 @@ std::string run_file_text(const Model& model, const RunFile& run, const std::str
     y << YAML::EndMap << YAML::EndMap;
   }
   y << YAML::EndSeq;
+  y << YAML::Key << "seed" << YAML::Value << run.draw.seed;
   if (run.end_time_s) y << YAML::Key << "end_time_s" << YAML::Value << format_number(*run.end_time_s);
   if (!run.specs.empty()) {
     y << YAML::Key << "specs" << YAML::Value << YAML::BeginSeq;

@@ -19,6 +19,7 @@
 //   parameters: {theta0_rad: 0}              # not named: the default
 //   inputs:
 //     - {time_s: 1, input: push, arguments: {impulse_ns: 1.2}}
+//   seed: 12345                              # optional: the run's random streams (default 0)
 //   end_time_s: 10                           # optional
 //   specs: ['G(in(balance) -> abs(theta) < 0.5)']   # optional: what it was checked against
 

@@ -1,5 +1,7 @@
 #include "verify_command.hpp"
 
+#include <optional>
+
 #include "model_commands.hpp"
 
 #include <unistd.h>
@@ -474,7 +476,10 @@ CLI::App* add_verify_command(CLI::App& app, VerifyCommandOptions& options) {
 }
 
 int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, std::ostream& err) {
-  if (const Model* model = model_named(options.scenario_path)) {
+  const bool with_specs = !options.specs.empty() || !options.spec_file.empty() || !options.plan_path.empty();
+  std::optional<Model> scenario;  // a scenario verified against specs: the mission as a model around it
+  if (with_specs && model_named(options.scenario_path) == nullptr) scenario = scenario_model(options.scenario_path);
+  if (const Model* model = scenario ? &*scenario : model_named(options.scenario_path)) {
     ModelCommandOptions m;
     m.specs = options.specs;
     m.spec_file = options.spec_file;
@@ -491,12 +496,6 @@ int run_verify_command(const VerifyCommandOptions& options, std::ostream& out, s
     m.quiet = options.quiet;
     if (options.graph) throw std::invalid_argument("for a model, use `trady graph " + model->name + "`");
     return run_model_verify(*model, m, out, err);
-  }
-  if (!options.specs.empty() || !options.spec_file.empty() || !options.plan_path.empty()) {
-    throw std::invalid_argument(
-        "--spec, --spec-file and --plan apply to a model (" + join(command_models().names()) + "); '" +
-        (options.scenario_path.empty() ? std::string("the default scenario") : options.scenario_path) +
-        "' is a mission scenario, whose campaign reports its own outcomes");
   }
   if (options.graph) {
     const MissionConfig config = load_mission_config(options.scenario_path, ScenarioOverrides{});

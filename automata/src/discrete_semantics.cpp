@@ -87,10 +87,6 @@ void TickGrid::update_next() noexcept {
   if (inputs_ && next_input_ < inputs_->size()) next_ = std::min(next_, (*inputs_)[next_input_].time_s);
 }
 
-bool TickGrid::same_instant(double a, double b) noexcept {
-  return std::abs(a - b) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(a), std::abs(b)});
-}
-
 void TickGrid::take(DueAtInstant& due) {
   due.sample = false;
   due.inputs.clear();

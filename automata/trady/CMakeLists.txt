@@ -7,4 +7,5 @@ trady_add_library(robot
     src/mission.cpp
     src/mission_config.cpp
     src/mission_report.cpp
+    src/mission_model.cpp
   PUBLIC_DEPS trady::automata trady::dynamics trady::controllers)

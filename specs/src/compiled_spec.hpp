@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "trady/automata/discrete_semantics.hpp"
 #include "trady/specs/formula.hpp"
 #include "trady/specs/spec.hpp"
 
@@ -73,8 +74,8 @@ double atom_robustness(const CompiledSpec& spec, const Atom& atom, const SpecSam
 bool atom_holds(const CompiledSpec& spec, const Atom& atom, const SpecSample& sample, double* stack);
 
 /// Whether t lies at or after / at or before a window bound, with the tick grid's rounding rule.
-bool at_or_after(double t, double bound);
-bool at_or_before(double t, double bound);
+inline bool at_or_after(double t, double bound) { return t >= bound || TickGrid::same_instant(t, bound); }
+inline bool at_or_before(double t, double bound) { return t <= bound || TickGrid::same_instant(t, bound); }
 
 /// H, O and S evaluated forward one sample at a time: the same code for a whole run and online.
 class PastOperator {

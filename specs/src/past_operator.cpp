@@ -6,9 +6,6 @@
 
 namespace trady::specs::detail {
 
-bool at_or_after(double t, double bound) { return t >= bound || TickGrid::same_instant(t, bound); }
-bool at_or_before(double t, double bound) { return t <= bound || TickGrid::same_instant(t, bound); }
-
 namespace {
 constexpr double kInf = kUnbounded;
 }

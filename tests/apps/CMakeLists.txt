@@ -316,3 +316,14 @@ trady_add_cli_test(deploy_future_spec_refused
                    ARGS "deploy|--hal|emulated|--quiet|--spec|G[0, 1](pair.position_m.z > 0)|--out|${deploy_bad_spec_dir}"
                    EXIT 2 REGEX "safety spec 1: spec at column 1: an online monitor sees only the past"
                    CLEAN_DIR ${deploy_bad_spec_dir} ABSENT ${deploy_bad_spec_dir})
+
+# The mission as a model: specs on a scenario (the embedded default here) and on `mission`.
+trady_add_cli_test(verify_scenario_with_specs
+                   ARGS "verify|--spec|F[0, 40] in(complete)|--spec|G(in(docking) -> abs(male.velocity_mps.z) <= 0.3)|--runs|2|--jobs|2"
+                   REGEX "F\\[0, 40\\] in\\(complete\\) +[0-2]/2.*G\\(in\\(docking\\) -> abs\\(male.velocity_mps.z\\) <= 0.3\\) +2/2")
+trady_add_cli_test(simulate_mission_model_with_a_spec ARGS "simulate|mission|--spec|F[0, 40] in(complete)|--end-time|30"
+                   REGEX "F\\[0, 40\\] in\\(complete\\) +yes")
+add_test(NAME cli_verify_model_interrupt_reports_finished_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_interrupt.sh $<TARGET_FILE:trady>
+                 ${CMAKE_CURRENT_BINARY_DIR}/verify_interrupt)
+set_tests_properties(cli_verify_model_interrupt_reports_finished_runs PROPERTIES LABELS "cli" TIMEOUT 60)

@@ -11,3 +11,4 @@ trady_add_test(verification_run_record_codec_test SOURCES run_record_codec_test.
 trady_add_test(verification_property_check_test SOURCES property_check_test.cpp LIBS trady::verification)
 # Verification of any model (the generic library, without the mission).
 trady_add_test(verification_model_campaign_test SOURCES model_campaign_test.cpp LIBS trady::verification trady::examples)
+trady_add_test(verification_mission_model_test SOURCES mission_model_test.cpp LIBS trady::verification trady::robot trady::scenarios)

@@ -173,6 +173,7 @@ RunDraw draw_with(const Model& model, const CampaignPlan& plan, const std::vecto
   }
   std::stable_sort(d.inputs.begin(), d.inputs.end(),
                    [](const InputEvent& a, const InputEvent& b) { return a.time_s < b.time_s; });
+  d.seed = g.next();
   return d;
 }
 
@@ -191,7 +192,13 @@ ModelRun run_model(const Model& model, const RunDraw& draw, const std::vector<st
   if (end_time_s) options.end_time_s = *end_time_s;
   ModelRun run;
   run.draw = draw;
-  run.result = Simulator(automaton, options).run(draw.inputs);
+  InputTimeline inputs = model.base_inputs ? model.base_inputs(draw.parameters) : InputTimeline{};
+  inputs.insert(inputs.end(), draw.inputs.begin(), draw.inputs.end());
+  std::stable_sort(inputs.begin(), inputs.end(),
+                   [](const InputEvent& a, const InputEvent& b) { return a.time_s < b.time_s; });
+  ExecutionContext context = ExecutionContext::initial(automaton, draw.seed);
+  context.time_s = options.start_time_s;
+  run.result = Simulator(automaton, options).run(context, inputs);
   for (const auto& text : specs) {
     const specs::SpecEvaluation e = specs::evaluate(specs::Spec::parse(text, automaton), run.result);
     run.outcomes.push_back({e.robustness, e.satisfied, e.witness_time_s});

@@ -104,7 +104,8 @@ ModelFalsificationResult falsify_model(const Model& model, const std::string& sp
   }
   plan.check(model);
   (void)specs::Spec::parse(spec, model.build(model.defaults()));
-  const SearchSpace space = search_space(model, plan);
+  SearchSpace space = search_space(model, plan);
+  space.centre.seed = options.seed;  // one noise realisation for every evaluation: a deterministic objective
   if (space.axes.empty()) {
     throw std::invalid_argument("falsification: nothing to search: every parameter and input value of model '" +
                                 model.name + "' is fixed (give ranges in the plan)");

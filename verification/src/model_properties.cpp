@@ -63,6 +63,7 @@ ModelPropertyResult check_model_properties(const Model& model, const std::vector
     }
     std::stable_sort(draw.inputs.begin(), draw.inputs.end(),
                      [](const InputEvent& a, const InputEvent& b) { return a.time_s < b.time_s; });
+    draw.seed = *rc::gen::arbitrary<std::uint64_t>();
     const ModelRun run = run_model(model, draw, specs, options.end_time_s);
     for (std::size_t k = 0; k < specs.size(); ++k) {
       if (!run.outcomes[k].satisfied) {

@@ -24,7 +24,10 @@
 //    timeline order, then the time events in declaration order, then settling.
 // The stepper's rules never throw: each returns a StepOutcome.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -97,8 +100,11 @@ class TickGrid {
   /// The same into `due`, reusing its storage (no allocation once warm: the simulator's hot path).
   void take(DueAtInstant& due);
 
-  /// Whether a and b are one instant (within rounding of each other).
-  [[nodiscard]] static bool same_instant(double a, double b) noexcept;
+  /// Whether a and b are one instant (within rounding of each other). Inline: the spec monitors'
+  /// windows ask it per sample.
+  [[nodiscard]] static bool same_instant(double a, double b) noexcept {
+    return std::abs(a - b) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max({1.0, std::abs(a), std::abs(b)});
+  }
 
  private:
   struct Clock {

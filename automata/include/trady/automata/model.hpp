@@ -32,6 +32,9 @@ struct Model {
   std::function<HybridAutomaton(const ParameterValues&)> build;
   /// The options its runs use for those values.
   std::function<SimulationOptions(const ParameterValues&)> options;
+  /// The model's own inputs for those values (a scenario's operator commands), merged into every
+  /// run's timeline before the inputs a campaign or a property test adds; empty: none.
+  std::function<InputTimeline(const ParameterValues&)> base_inputs;
 
   /// A model whose parameters are those the automaton built from no values declares; build() then
   /// receives a full vector (the defaults where a caller gave none).

@@ -69,7 +69,8 @@ struct CampaignPlan {
 /// One run's draws: what `trady simulate` needs to replay it.
 struct RunDraw {
   ParameterValues parameters;
-  InputTimeline inputs;
+  InputTimeline inputs;    ///< added to the model's base inputs
+  std::uint64_t seed = 0;  ///< the run's random streams (ExecutionContext::initial)
 };
 
 /// The draws of run `index` of a campaign with `seed`.
