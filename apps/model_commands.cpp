@@ -7,7 +7,6 @@
 
 #include "gnuplot_text.hpp"
 #include "interrupts.hpp"
-#include "mission_outputs.hpp"
 #include "model_files.hpp"
 #include "run_warnings.hpp"
 #include "text_table.hpp"
@@ -110,9 +109,9 @@ std::filesystem::path write_counterexample(const Model& model, const ModelComman
   run.draw = draw;
   run.end_time_s = options.end_time_s;
   run.specs = {spec};
-  const std::filesystem::path file = dir / file_name;
-  write_file_atomically(file, run_file_text(model, run, comment));
-  return file;
+  write_file_atomically(dir / file_name, run_file_text(model, run, comment));
+  // Shown under the directory's final name (a staged --out is renamed into place at the end).
+  return (options.shown_directory.empty() ? dir : std::filesystem::path(options.shown_directory)) / file_name;
 }
 
 void print_outcomes(std::ostream& out, const std::vector<std::string>& specs,
@@ -145,7 +144,8 @@ Model scenario_model(const std::string& path) {
   return path.empty() ? *command_models().find("mission") : mission_model(load_scenario(path), "mission");
 }
 
-int run_model_simulate(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+static int run_model_simulate_into(const Model& model, const ModelCommandOptions& options, std::ostream& out,
+                                   std::ostream& err) {
   RunDraw draw;
   draw.parameters = model.defaults();
   std::optional<double> end_time_s = options.end_time_s;
@@ -157,7 +157,6 @@ int run_model_simulate(const Model& model, const ModelCommandOptions& options, s
     if (options.specs.empty() && options.spec_file.empty()) specs = run.specs;  // the file's own, unless given
   }
   draw.parameters = apply_parameter_assignments(model, draw.parameters, options.params);
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
 
   const ModelRun run = run_model(model, draw, specs, end_time_s, /*keep_trace=*/true);
   const HybridAutomaton automaton = model.build(draw.parameters);
@@ -190,19 +189,19 @@ int run_model_simulate(const Model& model, const ModelCommandOptions& options, s
   }
   if (!options.output_directory.empty()) {
     write_result_files(options.output_directory, automaton, run.result);
-    out << "wrote trace.csv, events.csv and result.json to " << options.output_directory << '\n';
+    out << "wrote trace.csv, events.csv and result.json to " << options.shown_directory << '\n';
   }
   return all ? 0 : kExitSpecFailed;
 }
 
-int run_model_verify(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+static int run_model_verify_into(const Model& model, const ModelCommandOptions& options, std::ostream& out,
+                                 std::ostream& err) {
   if (!options.properties && !options.runs) {
     throw std::invalid_argument("verify " + model.name +
                                 " needs a mode: --properties (a stateful property test of the specs) or --runs N "
                                 "(a Monte Carlo campaign)");
   }
   const std::vector<std::string> specs = gather_specs(model, options, true);
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
   int code = 0;
   if (options.properties) {
     ModelPropertyOptions p;
@@ -302,18 +301,18 @@ int run_model_verify(const Model& model, const ModelCommandOptions& options, std
         csv += '\n';
       }
       write_file_atomically(std::filesystem::path(options.output_directory) / "runs.csv", csv);
-      out << "wrote runs.csv to " << options.output_directory << '\n';
+      out << "wrote runs.csv to " << options.shown_directory << '\n';
     }
   }
   (void)err;
   return code;
 }
 
-int run_model_falsify(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+static int run_model_falsify_into(const Model& model, const ModelCommandOptions& options, std::ostream& out,
+                                  std::ostream& err) {
   const std::vector<std::string> specs = gather_specs(model, options, true);
   if (specs.size() != 1)
     throw std::invalid_argument("falsify takes one spec (--spec 'FORMULA'), got " + std::to_string(specs.size()));
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
   ModelFalsificationOptions f;
   f.evaluations = options.evaluations;
   f.global_share = options.global_share;
@@ -344,6 +343,44 @@ int run_model_falsify(const Model& model, const ModelCommandOptions& options, st
       << file.string() << "\n  replay: " << replay_command(model, file, r.spec) << '\n';
   (void)err;
   return falsified ? kExitSpecFailed : 0;
+}
+
+namespace {
+
+// Runs `command` with --out staged: its files go into a fresh sibling directory that replaces
+// --out as a whole once the command has written everything (whatever its exit code); an error
+// leaves --out untouched and the partial files in "OUT.incomplete-XXXXXX".
+template <typename Command>
+int staged(const Model& model, const ModelCommandOptions& options, bool specs_required, Command command) {
+  // Bad input fails before anything is created beside --out.
+  (void)gather_specs(model, options, specs_required);
+  if (!options.plan_path.empty()) (void)read_plan_file(options.plan_path, model);
+  if (!options.run_path.empty()) (void)read_run_file(options.run_path, model);
+  if (options.output_directory.empty()) return command(options);
+  StagedDirectory directory(options.output_directory);
+  ModelCommandOptions into = options;
+  into.output_directory = directory.path().string();
+  into.shown_directory = options.output_directory;
+  const int code = command(into);
+  directory.commit();
+  return code;
+}
+
+}  // namespace
+
+int run_model_simulate(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+  return staged(model, options, false,
+                [&](const ModelCommandOptions& o) { return run_model_simulate_into(model, o, out, err); });
+}
+
+int run_model_verify(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+  return staged(model, options, true,
+                [&](const ModelCommandOptions& o) { return run_model_verify_into(model, o, out, err); });
+}
+
+int run_model_falsify(const Model& model, const ModelCommandOptions& options, std::ostream& out, std::ostream& err) {
+  return staged(model, options, true,
+                [&](const ModelCommandOptions& o) { return run_model_falsify_into(model, o, out, err); });
 }
 
 }  // namespace trady::cli

@@ -28,6 +28,7 @@ struct ModelCommandOptions {
   std::string run_path;             ///< --run (simulate)
   std::vector<std::string> params;  ///< --param NAME=VALUE (simulate)
   std::string output_directory;
+  std::string shown_directory;  ///< the final name of a staged output directory (for messages)
   std::optional<double> end_time_s;
   // verify
   bool properties = false;

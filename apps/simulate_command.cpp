@@ -1,6 +1,9 @@
 #include "simulate_command.hpp"
 
+#include <optional>
+
 #include "model_commands.hpp"
+#include "trady/automata/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -204,11 +207,11 @@ void print_mission_report(std::ostream& out, const MissionRun& run, const Missio
 }
 
 void write_mission_directory(const std::string& directory, const MissionRun& run, const MissionSummary& summary,
-                             bool no_plots, std::ostream& out, std::ostream& err) {
+                             bool no_plots, std::ostream& out, std::ostream& err, const std::string& shown) {
   const MissionTable table = mission_table(run);
   const std::vector<std::string> files = write_mission_outputs(directory, run, summary, table);
   out << "wrote " << kEventsFile << ", " << kTraceFile << ", " << kSummaryFile << " and " << kScenarioFile << " to "
-      << directory << '\n';
+      << (shown.empty() ? directory : shown) << '\n';
   if (no_plots) return;
   const PlotOutcome plots = render_mission_plots(directory, table, summary);
   if (!plots.warning.empty()) err << "trady: warning: " << plots.warning << '\n';
@@ -260,15 +263,20 @@ int run_simulate_command(const SimulateCommandOptions& options, std::ostream& ou
                                 join(command_models().names()) + "), not to a mission scenario");
   }
   const MissionConfig config = load_mission_config(options.scenario_path, options.overrides);
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
+  // The run's files are written beside --out and replace it as a whole at the end (no file of an
+  // earlier run stays beside them; a second writer is refused).
+  std::optional<StagedDirectory> staged;
+  if (!options.output_directory.empty()) staged.emplace(options.output_directory);
 
   const MissionRun run = run_mission_with_progress(config, options.quiet, err);
   const MissionSummary summary = summarize(run);
   print_mission_report(out, run, summary, options.scenario_path);
   print_warnings(err, run.result.warnings);
-  if (!options.output_directory.empty()) {
+  if (staged) {
     out << '\n';
-    write_mission_directory(options.output_directory, run, summary, options.no_plots, out, err);
+    write_mission_directory(staged->path().string(), run, summary, options.no_plots, out, err,
+                            options.output_directory);
+    staged->commit();
   }
   const int code = mission_exit_code(summary);
   if (code != 0) err << "trady: mission " << describe_outcome(summary) << '\n';

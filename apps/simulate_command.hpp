@@ -78,9 +78,10 @@ void print_mission_report(std::ostream& out, const MissionRun& run, const Missio
                           const std::string& source);
 
 /// Writes the result files and (unless `no_plots`) the plots into `directory`, then tells `out`
-/// (and `err` for a skipped plot step) what was written.
+/// (and `err` for a skipped plot step) what was written, naming the directory `shown` when given
+/// (the final name of a staged directory).
 /// @throws std::runtime_error naming the path when a result file cannot be written.
 void write_mission_directory(const std::string& directory, const MissionRun& run, const MissionSummary& summary,
-                             bool no_plots, std::ostream& out, std::ostream& err);
+                             bool no_plots, std::ostream& out, std::ostream& err, const std::string& shown = "");
 
 }  // namespace trady::cli

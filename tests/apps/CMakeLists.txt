@@ -117,7 +117,7 @@ trady_add_cli_test(simulate_bad_end_time ARGS simulate|--end-time|-5|--out|${bad
                    REGEX "trady: error: .*end_time_s" CLEAN_DIR ${bad_out} ABSENT ${bad_out})
 trady_add_cli_test(simulate_bad_semantics ARGS simulate|--semantics|polling EXIT 2)
 trady_add_cli_test(simulate_unwritable_out ARGS simulate|--out|/dev/null/trady_out|--quiet EXIT 2
-                   REGEX "trady: error: cannot create the output directory /dev/null/trady_out: ")
+                   REGEX "trady: error: cannot write /dev/null/trady_out: cannot create /dev/null: ")
 trady_add_cli_test(simulate_help_documents_exit_codes ARGS simulate|--help REGEX "3 it ended in Abort")
 
 # One short end-to-end run (the full default mission is tested in tests/robot).
@@ -327,3 +327,7 @@ add_test(NAME cli_verify_model_interrupt_reports_finished_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_interrupt.sh $<TARGET_FILE:trady>
                  ${CMAKE_CURRENT_BINARY_DIR}/verify_interrupt)
 set_tests_properties(cli_verify_model_interrupt_reports_finished_runs PROPERTIES LABELS "cli" TIMEOUT 60)
+add_test(NAME cli_simulate_replaces_out_as_a_whole
+         COMMAND ${CMAKE_COMMAND} -DTRADY=$<TARGET_FILE:trady> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replace_out
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_replaces_out.cmake)
+set_tests_properties(cli_simulate_replaces_out_as_a_whole PROPERTIES LABELS "cli" TIMEOUT 60)

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "trady/automata/atomic_file.hpp"
 
@@ -99,6 +101,69 @@ TEST(AtomicFile, FailuresNameTheFileAndTheReason) {
   fs::create_directories(dir / "a_directory");
   EXPECT_THROW(write_file_atomically(dir / "a_directory", "x"), std::runtime_error);  // rename onto a directory
   EXPECT_EQ(hidden_files(dir), 0);
+  fs::remove_all(dir);
+}
+
+// --- StagedDirectory: a result directory replaced as a whole ---
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(StagedDirectory, ACommittedRunReplacesThePreviousSetAsAWhole) {
+  const fs::path dir = scratch("staged_replace");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "events.csv") << "old events\n";
+  std::ofstream(out / "plots.gp") << "old plots\n";
+  {
+    StagedDirectory staged(out);
+    write_file_atomically(staged.path() / "events.csv", "new events\n");
+    EXPECT_EQ(read(out / "events.csv"), "old events\n");  // untouched until commit
+    staged.commit();
+  }
+  EXPECT_EQ(entries(out), (std::vector<std::string>{"events.csv"}));  // the old plots are gone
+  EXPECT_EQ(read(out / "events.csv"), "new events\n");
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{".out.lock", "out"}));
+  fs::remove_all(dir);
+}
+
+TEST(StagedDirectory, ASecondWriterIsRefusedWhileTheFirstRuns) {
+  const fs::path dir = scratch("staged_lock");
+  StagedDirectory first(dir / "out");
+  try {
+    StagedDirectory second(dir / "out");
+    FAIL() << "two writers of one directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another trady is writing it"), std::string::npos) << e.what();
+  }
+  first.commit();
+  StagedDirectory third(dir / "out");  // free again once the first is done
+  third.commit();
+  fs::remove_all(dir);
+}
+
+TEST(StagedDirectory, AnUnfinishedRunLeavesTheTargetAndKeepsItsFilesAside) {
+  const fs::path dir = scratch("staged_abandon");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "report.md") << "complete\n";
+  fs::path kept;
+  {
+    StagedDirectory staged(dir / "out");
+    write_file_atomically(staged.path() / "runs.csv", "half\n");
+    kept = staged.abandon();
+  }
+  EXPECT_EQ(read(dir / "out" / "report.md"), "complete\n");
+  ASSERT_FALSE(kept.empty());
+  EXPECT_EQ(kept.filename().string().rfind("out.incomplete-", 0), 0U) << kept;
+  EXPECT_EQ(read(kept / "runs.csv"), "half\n");
+  { StagedDirectory nothing(dir / "out"); }  // wrote nothing: leaves nothing
+  EXPECT_EQ(entries(dir).size(), 3U);        // .out.lock, out, out.incomplete-…
+  std::ofstream(dir / "a_file") << "x";
+  EXPECT_THROW(StagedDirectory(dir / "a_file"), std::runtime_error);
   fs::remove_all(dir);
 }
 

@@ -49,4 +49,37 @@ class AtomicFile {
 /// @throws std::runtime_error naming the target and the reason.
 void write_file_atomically(const std::filesystem::path& target, std::string_view text);
 
+/// A result directory replaced as a whole. A run writes into a fresh sibling,
+/// ".NAME.partial-XXXXXX" (mkdtemp), and commit() puts it in place of NAME, removing what NAME held
+/// before: NAME is always one run's complete set, never files of two runs side by side. A lock
+/// (flock on ".NAME.lock" beside it) refuses a second writer of the same NAME while the first
+/// runs. A run that ends without commit() (an error, an interrupt) leaves NAME untouched and its
+/// files in "NAME.incomplete-XXXXXX" (see abandon()), or nothing when it wrote none.
+class StagedDirectory {
+ public:
+  /// @throws std::runtime_error "cannot write <target>: <reason>" (the parent cannot be created,
+  /// the target exists and is not a directory, or another process holds the lock).
+  explicit StagedDirectory(std::filesystem::path target);
+  /// abandon() unless committed.
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  /// Where the run writes.
+  [[nodiscard]] const std::filesystem::path& path() const { return staging_; }
+  [[nodiscard]] const std::filesystem::path& target() const { return target_; }
+  /// Puts the staged files in place of the target and releases the lock.
+  /// @throws std::runtime_error naming the target and the OS's reason.
+  void commit();
+  /// Leaves the staged files as "NAME.incomplete-XXXXXX" (removed when empty) and returns that
+  /// path (empty when nothing was written). Never throws.
+  std::filesystem::path abandon() noexcept;
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path staging_;
+  int lock_fd_ = -1;
+  bool done_ = false;
+};
+
 }  // namespace trady

@@ -1,0 +1,26 @@
+# Two runs into one --out: the second replaces the first as a whole (a --no-plots run leaves no
+# plot of the earlier run beside its own files), and nothing else is left beside --out.
+#   cmake -DTRADY=<binary> -DDIR=<dir> -P simulate_replaces_out.cmake
+file(REMOVE_RECURSE "${DIR}")
+file(MAKE_DIRECTORY "${DIR}")
+set(out "${DIR}/out")
+execute_process(COMMAND "${TRADY}" simulate --quiet --end-time 4 --out "${out}" RESULT_VARIABLE code OUTPUT_QUIET ERROR_QUIET)
+file(WRITE "${out}/plots.gp" "# stands for the first run's plots (gnuplot may be missing)\n")
+execute_process(COMMAND "${TRADY}" simulate --quiet --end-time 3 --seed 2 --no-plots --out "${out}"
+                RESULT_VARIABLE code OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+if(EXISTS "${out}/plots.gp")
+  message(FATAL_ERROR "the first run's plots.gp is still beside the second run's files")
+endif()
+foreach(f events.csv trace.csv summary.json scenario.yaml)
+  if(NOT EXISTS "${out}/${f}")
+    message(FATAL_ERROR "${f} is missing after the second run\n${stdout}\n${stderr}")
+  endif()
+endforeach()
+file(READ "${out}/summary.json" summary)
+if(NOT summary MATCHES "\"seed\": 2")
+  message(FATAL_ERROR "summary.json is not the second run's (seed 2)")
+endif()
+file(GLOB leftovers "${DIR}/.out.partial-*" "${DIR}/.out.old-*" "${DIR}/out.incomplete-*")
+if(leftovers)
+  message(FATAL_ERROR "left beside --out: ${leftovers}")
+endif()
