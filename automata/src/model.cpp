@@ -7,21 +7,6 @@
 #include "trady/automata/text_format.hpp"
 
 namespace trady {
-namespace {
-
-std::string listing(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "none" : out;
-}
-
-std::string nearest(std::string_view name, const std::vector<std::string>& known) {
-  const std::vector<std::string_view> views(known.begin(), known.end());
-  return did_you_mean(name, views);
-}
-
-}  // namespace
-
 Model Model::make(std::string name, std::string description,
                   std::function<HybridAutomaton(const ParameterValues&)> build,
                   std::function<SimulationOptions(const ParameterValues&)> options) {
@@ -54,7 +39,7 @@ std::size_t Model::parameter_index(std::string_view name) const {
     known.push_back(parameters[i].name);
   }
   throw std::invalid_argument("model '" + this->name + "' has no parameter '" + std::string(name) + "'" +
-                              nearest(name, known) + "; its parameters are: " + listing(known));
+                              did_you_mean(name, known) + "; its parameters are: " + list_names(known));
 }
 
 ParameterValues Model::with(const std::map<std::string, double>& values) const {
@@ -97,8 +82,8 @@ const Model* ModelRegistry::find(std::string_view name) const {
 const Model& ModelRegistry::get(std::string_view name) const {
   if (const Model* m = find(name)) return *m;
   const auto known = names();
-  throw std::invalid_argument("unknown model '" + std::string(name) + "'" + nearest(name, known) +
-                              "; the models are: " + listing(known));
+  throw std::invalid_argument("unknown model '" + std::string(name) + "'" + did_you_mean(name, known) +
+                              "; the models are: " + list_names(known));
 }
 
 std::vector<std::string> ModelRegistry::names() const {

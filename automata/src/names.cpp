@@ -32,4 +32,14 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
   return hint;
 }
 
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
+  return did_you_mean(name, std::vector<std::string_view>(known.begin(), known.end()));
+}
+
+std::string list_names(const std::vector<std::string>& names, std::string_view none) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? std::string(none) : out;
+}
+
 }  // namespace trady

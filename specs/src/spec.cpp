@@ -123,18 +123,16 @@ bool atom_holds(const CompiledSpec& spec, const Atom& atom, const SpecSample& sa
 
 namespace {
 
+// The known names, sorted and each once (labels repeat over edges).
 std::string listing(std::vector<std::string> names) {
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? "(none)" : out;
+  return list_names(names, "(none)");
 }
 
 std::string hint(const std::string& name, const std::vector<std::string>& known) {
   // did_you_mean() says "; did you mean 'x'?"; here it goes in parentheses before the list.
-  std::vector<std::string_view> views(known.begin(), known.end());
-  const std::string h = did_you_mean(name, views);
+  const std::string h = did_you_mean(name, known);
   return h.empty() ? "" : " (" + h.substr(2) + ")";
 }
 

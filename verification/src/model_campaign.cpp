@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "model_inputs.hpp"
 #include "trady/automata/names.hpp"
 #include "trady/automata/simulator.hpp"
 #include "trady/automata/text_format.hpp"
@@ -30,14 +31,10 @@ std::string range_text(double lo, double hi) { return "[" + format_number(lo) + 
 const InputSpec& declared_input(const AutomatonInterface& declarations, const std::string& name, const Model& model) {
   const int k = declarations.input_index(name);
   if (k < 0) {
-    std::vector<std::string_view> known;
-    std::string list;
-    for (const auto& i : declarations.inputs) {
-      known.push_back(i.name);
-      list += (list.empty() ? "" : ", ") + i.name;
-    }
+    std::vector<std::string> known;
+    for (const auto& i : declarations.inputs) known.push_back(i.name);
     throw std::invalid_argument("model '" + model.name + "' declares no input '" + name + "'" +
-                                did_you_mean(name, known) + "; its inputs are: " + (list.empty() ? "none" : list));
+                                did_you_mean(name, known) + "; its inputs are: " + list_names(known));
   }
   return declarations.inputs[static_cast<std::size_t>(k)];
 }
@@ -126,15 +123,10 @@ void CampaignPlan::check(const Model& model) const {
       const auto p = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                   [&](const ParameterSpec& q) { return q.name == name; });
       if (p == spec.parameters.end()) {
-        std::vector<std::string_view> known;
-        std::string list;
-        for (const auto& q : spec.parameters) {
-          known.push_back(q.name);
-          list += (list.empty() ? "" : ", ") + q.name;
-        }
+        std::vector<std::string> known;
+        for (const auto& q : spec.parameters) known.push_back(q.name);
         throw std::invalid_argument("input '" + in.input + "' has no argument '" + name + "'" +
-                                    did_you_mean(name, known) +
-                                    "; its arguments are: " + (list.empty() ? "none" : list));
+                                    did_you_mean(name, known) + "; its arguments are: " + list_names(known));
       }
       d.check("input " + std::to_string(k) + " ('" + in.input + "') argument '" + name + "'", p->min, p->max);
     }
@@ -143,7 +135,6 @@ void CampaignPlan::check(const Model& model) const {
 
 namespace detail {
 
-// The input declarations of a model (its default automaton's), built once per caller.
 std::vector<InputSpec> model_inputs(const Model& model, const CampaignPlan& plan) {
   if (plan.inputs.empty()) return {};
   return model.build(model.defaults()).declarations().inputs;

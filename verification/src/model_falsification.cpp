@@ -6,15 +6,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model_inputs.hpp"
 #include "trady/specs/spec.hpp"
 #include "trady/verification/model_campaign.hpp"
 #include "trady/verification/unit_cube_search.hpp"
 
 namespace trady {
-namespace detail {
-std::vector<InputSpec> model_inputs(const Model& model, const CampaignPlan& plan);
-}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
