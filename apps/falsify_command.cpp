@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "model_commands.hpp"
+#include "trady/automata/atomic_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -148,7 +149,8 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out,
   f.seed = options.seed;
   f.space.gust_sigma_scale = scale_range(options.gust_scale, "--gust-scale");
   f.space.interaction_gain_scale = scale_range(options.downwash_scale, "--downwash-scale");
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
+  std::optional<StagedDirectory> staged;  // the outputs replace --out as a whole at the end
+  if (!options.output_directory.empty()) staged.emplace(options.output_directory);
   const FalsificationResult r = falsify(base, f);
 
   // The worst case, replayed: the run the written scenario gives.
@@ -184,10 +186,10 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out,
                              ": a mission run is not deterministic for its configuration (a bug; please report it)");
   }
   out << "\nverdict: " << (r.falsified() ? "violated (robustness < 0)" : "not violated in this search") << '\n';
-  if (!options.output_directory.empty()) {
-    const fs::path dir(options.output_directory);
-    const std::string path = (dir / kWorstCaseFile).string();
-    write_file_atomically(path, to_yaml(r.worst_case));
+  if (staged) {
+    const fs::path dir = staged->path();
+    const std::string path = (fs::path(options.output_directory) / kWorstCaseFile).string();  // its final name
+    write_file_atomically(dir / kWorstCaseFile, to_yaml(r.worst_case));
     write_file_atomically((dir / kWorstCaseTraceCsv).string(), worst_case_trace_csv(trace));
     write_file_atomically((dir / kEvaluationsFile).string(), evaluations_csv(r));
     out << "worst case written to " << path << " (replay: trady simulate " << path << "); its trace to "
@@ -197,13 +199,14 @@ int run_falsify_command(const FalsifyCommandOptions& options, std::ostream& out,
                                 format_fixed(r.best_robustness, 4) + " m (" + to_string(f.method) + " search, " +
                                 std::to_string(r.evaluations) + " evaluations, seed " + std::to_string(options.seed) +
                                 ")";
-      const PlotOutcome plot = render_worst_case_plot(options.output_directory, trace, title);
+      const PlotOutcome plot = render_worst_case_plot(dir.string(), trace, title);
       if (plot.rendered) {
         out << "wrote the plot worst_case_trace.png, .svg (" << kWorstCasePlotScript << ")\n";
       } else {
         err << "trady: warning: " << plot.warning << '\n';
       }
     }
+    staged->commit();
   }
   return r.falsified() ? 1 : 0;
 }

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "model_commands.hpp"
+#include "trady/automata/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -301,7 +302,16 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
   ScenarioOverrides overrides;
   overrides.end_time_s = options.end_time_s;
   const MissionConfig base = load_mission_config(options.scenario_path, overrides);
-  if (!options.output_directory.empty()) prepare_output_directory(options.output_directory);
+  // The report replaces --out as a whole at the end (StagedDirectory). Under MPI every rank would
+  // take the lock, so there the directory is only checked and rank 0 writes into it directly.
+  std::optional<StagedDirectory> staged;
+  if (!options.output_directory.empty()) {
+    if (options.mpi) {
+      prepare_output_directory(options.output_directory);
+    } else {
+      staged.emplace(options.output_directory);
+    }
+  }
 
   CampaignOptions campaign;
   campaign.runs = runs;
@@ -327,14 +337,14 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
   print_report(out, report, options.scenario_path);
 
   if (!options.output_directory.empty()) {
-    const fs::path dir(options.output_directory);
+    const fs::path dir = staged ? staged->path() : fs::path(options.output_directory);
     write_runs_csv(result, dir / kRunsCsvFile);
     write_report_json(report, dir / kReportJsonFile);
-    (void)write_campaign_tables(options.output_directory, report);
+    (void)write_campaign_tables(dir.string(), report);
     // The figures first, so that report.md links exactly the images that were drawn.
     std::vector<ReportFigure> figures;
     if (!options.no_plots) {
-      const PlotOutcome plots = render_campaign_plots(options.output_directory, report);
+      const PlotOutcome plots = render_campaign_plots(dir.string(), report);
       if (plots.rendered) {
         figures = campaign_figures(report);
       } else {
@@ -351,6 +361,7 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
       out << "wrote the figures " << join(names) << " (.png, .svg) and " << kCampaignPlotScript
           << "; report.md links them\n";
     }
+    if (staged) staged->commit();
   }
   return 0;
 }

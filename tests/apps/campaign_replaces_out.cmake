@@ -1,0 +1,25 @@
+# A mission campaign into an --out that holds an earlier run's files: the new report replaces the
+# directory as a whole (nothing of the earlier run stays beside it).
+#   cmake -DTRADY=<binary> -DDIR=<dir> -P campaign_replaces_out.cmake
+file(REMOVE_RECURSE "${DIR}")
+set(out "${DIR}/out")
+file(MAKE_DIRECTORY "${out}")
+file(WRITE "${out}/report.md" "an earlier campaign's report\n")
+file(WRITE "${out}/docking_times.png" "an earlier campaign's figure\n")
+execute_process(COMMAND "${TRADY}" verify --runs 2 --end-time 20 --quiet --no-plots --out "${out}"
+                RESULT_VARIABLE code OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "verify --runs exited with ${code}\n${stdout}\n${stderr}")
+endif()
+if(EXISTS "${out}/docking_times.png")
+  message(FATAL_ERROR "the earlier campaign's figure is still beside the new report")
+endif()
+file(READ "${out}/report.md" report)
+if(report MATCHES "an earlier campaign")
+  message(FATAL_ERROR "report.md is the earlier campaign's")
+endif()
+foreach(f runs.csv report.json)
+  if(NOT EXISTS "${out}/${f}")
+    message(FATAL_ERROR "${f} is missing\n${stdout}")
+  endif()
+endforeach()
