@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include "deploy_command.hpp"
+#include "interrupts.hpp"
 #include "model_commands.hpp"
 #include "trady/automata/atomic_file.hpp"
 
@@ -126,8 +128,8 @@ MissionConfig load_mission_config(const std::string& path, const ScenarioOverrid
 }
 
 MissionRun run_mission_with_progress(const MissionConfig& config, bool quiet, std::ostream& err,
-                                     const std::string& prefix) {
-  if (quiet) return run_mission(config);
+                                     const std::string& prefix, std::function<bool()> stop_requested) {
+  if (quiet) return run_mission(config, {}, std::move(stop_requested));
   const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
   std::string last_location;
   double next_log_s = 0.0;
@@ -148,7 +150,7 @@ MissionRun run_mission_with_progress(const MissionConfig& config, bool quiet, st
     }
     last_location = location;
   };
-  MissionRun run = run_mission(config, progress);
+  MissionRun run = run_mission(config, progress, std::move(stop_requested));
   if (open_line) err << '\n' << std::flush;
   return run;
 }
@@ -268,7 +270,9 @@ int run_simulate_command(const SimulateCommandOptions& options, std::ostream& ou
   std::optional<StagedDirectory> staged;
   if (!options.output_directory.empty()) staged.emplace(options.output_directory);
 
-  const MissionRun run = run_mission_with_progress(config, options.quiet, err);
+  const InterruptRequests interrupts;  // Ctrl-C stops the run; what it simulated is reported and written
+  const MissionRun run =
+      run_mission_with_progress(config, options.quiet, err, "", [] { return InterruptRequests::requested(); });
   const MissionSummary summary = summarize(run);
   print_mission_report(out, run, summary, options.scenario_path);
   print_warnings(err, run.result.warnings);
@@ -277,6 +281,11 @@ int run_simulate_command(const SimulateCommandOptions& options, std::ostream& ou
     write_mission_directory(staged->path().string(), run, summary, options.no_plots, out, err,
                             options.output_directory);
     staged->commit();
+  }
+  if (run.result.status == RunStatus::kInterrupted) {
+    err << "trady: interrupted: " << run.result.message << "; the report"
+        << (staged ? " and the outputs (status interrupted)" : "") << " hold the run up to then\n";
+    return kExitStopped;
   }
   const int code = mission_exit_code(summary);
   if (code != 0) err << "trady: mission " << describe_outcome(summary) << '\n';

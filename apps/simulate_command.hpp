@@ -4,6 +4,7 @@
 // `trady experiment transition`.
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -64,7 +65,7 @@ MissionConfig load_mission_config(const std::string& path, const ScenarioOverrid
 /// run_mission with progress lines on `err` unless `quiet`: on a terminal a line per location,
 /// updated in place about once per simulated second; otherwise a line every 10 simulated seconds.
 MissionRun run_mission_with_progress(const MissionConfig& config, bool quiet, std::ostream& err,
-                                     const std::string& prefix = "");
+                                     const std::string& prefix = "", std::function<bool()> stop_requested = {});
 
 /// 0, kExitAbort or kExitIncomplete for the summary's outcome.
 int mission_exit_code(const MissionSummary& summary);

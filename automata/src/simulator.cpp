@@ -187,6 +187,9 @@ class Run {
       emit_outputs(reached);
       c_.time_s = reached;
       c_.state = integrator_->state();
+      if (options_.stop_requested && options_.stop_requested()) {
+        throw RunStop{RunStatus::kInterrupted, "stopped on request at t = " + format_time(reached)};
+      }
       if (flag == detail::StepResult::kRoot) {
         handle_roots();
       } else if (flag == detail::StepResult::kStopTime && stop < end_time_) {

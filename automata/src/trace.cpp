@@ -18,6 +18,8 @@ std::string_view to_string(RunStatus status) {
       return "model_error";
     case RunStatus::kSolverFailure:
       return "solver_failure";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }

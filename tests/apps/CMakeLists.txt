@@ -335,3 +335,7 @@ add_test(NAME cli_verify_campaign_replaces_out_as_a_whole
          COMMAND ${CMAKE_COMMAND} -DTRADY=$<TARGET_FILE:trady> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/campaign_replace_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign_replaces_out.cmake)
 set_tests_properties(cli_verify_campaign_replaces_out_as_a_whole PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_simulate_interrupt_writes_what_it_has
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_interrupt.sh $<TARGET_FILE:trady>
+                 ${CMAKE_CURRENT_BINARY_DIR}/simulate_interrupt)
+set_tests_properties(cli_simulate_interrupt_writes_what_it_has PROPERTIES LABELS "cli" TIMEOUT 60)

@@ -21,6 +21,33 @@ SimulationOptions short_run(double end) {
   return o;
 }
 
+TEST(Simulator, AStopRequestEndsTheRunThereAndKeepsWhatItHas) {
+  // GIVEN ẋ = 1 crossing x ≥ 1 at t = 1, steps of at most 0.05 s, and a stop asked for at the 60th
+  // solver step WHEN it runs to 10 s THEN it ends there with status interrupted, x = t at the stop,
+  // the crossing if it came before, and the trace up to the stop.
+  AutomatonBuilder b("stop");
+  b.location("a").states({"x"}).flow(unit_speed);
+  b.edge("a", "a").on("cross").when(Predicate::component_at_least("x ≥ 1", 0, 1.0));
+  b.initial("a", zero(1));
+  const HybridAutomaton h = b.build();
+  SimulationOptions o = short_run(10.0);
+  o.output_period_s = 0.1;
+  o.max_step_s = 0.05;
+  int calls = 0;
+  o.stop_requested = [&] { return ++calls >= 60; };
+  const SimulationResult r = Simulator(h, o).run();
+  EXPECT_EQ(r.status, RunStatus::kInterrupted) << r.message;
+  EXPECT_EQ(calls, 60);
+  EXPECT_NE(r.message.find("stopped on request at t = "), std::string::npos) << r.message;
+  EXPECT_GT(r.final_time_s, 0.0);
+  EXPECT_LE(r.final_time_s, 60 * 0.05 + 1e-9);
+  EXPECT_NEAR(r.final_state[0], r.final_time_s, 1e-9);  // x = t at the stop
+  EXPECT_EQ(r.events.size(), r.final_time_s > 1.0 ? 1u : 0u);
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_EQ(r.trace.back().time_s, r.final_time_s);
+  EXPECT_LE(r.trace.size(), static_cast<std::size_t>(r.final_time_s / 0.1) + 5);
+}
+
 TEST(Simulator, RootJustHandledIsNotFoundAgain) {
   // GIVEN ẋ = 1 and a self-loop with identity reset on the rising guard x ≥ 1
   AutomatonBuilder b("self_loop");

@@ -1139,15 +1139,17 @@ InputTimeline mission_input_timeline(const MissionConfig& config) {
   return timeline;
 }
 
-MissionRun run_mission(const MissionConfig& config, const std::function<void(double, const std::string&)>& progress) {
+MissionRun run_mission(const MissionConfig& config, const std::function<void(double, const std::string&)>& progress,
+                       std::function<bool()> stop_requested) {
   MissionRun run;
   run.config = config;
   run.automaton = std::make_shared<const HybridAutomaton>(make_mission(config));
   const auto start = std::chrono::steady_clock::now();
   ExecutionContext context = ExecutionContext::initial(*run.automaton, config.seed);
   std::any_cast<MissionMemory&>(context.abstract_state).progress = progress;
-  run.result =
-      Simulator(*run.automaton, mission_simulation_options(config)).run(context, mission_input_timeline(config));
+  SimulationOptions options = mission_simulation_options(config);
+  options.stop_requested = std::move(stop_requested);
+  run.result = Simulator(*run.automaton, options).run(context, mission_input_timeline(config));
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.log = mission_log(context);
   return run;

@@ -2,6 +2,7 @@
 // Settings of one simulation run.
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -65,6 +66,9 @@ struct SimulationOptions {
   Integrator integrator = Integrator::kBdf;
   double max_step_s = 0.0;      ///< 0: no limit
   long max_steps = 10'000'000;  ///< over the whole run; exceeded → status kSolverFailure
+  /// Asked after every solver step (when set): true stops the run there with status kInterrupted,
+  /// its trace and events up to that time kept (a Ctrl-C that loses nothing). Must be cheap.
+  std::function<bool()> stop_requested;
 
   /// Samples of the trace every output_period_s from CVODE's dense output (0: events only).
   double output_period_s = 0.01;

@@ -67,6 +67,7 @@ enum class RunStatus {
   kResetError,           ///< a reset returned the wrong dimension or threw
   kModelError,           ///< a flow, guard or time event threw
   kSolverFailure,        ///< CVODE failed (message carries its return code)
+  kInterrupted,          ///< SimulationOptions::stop_requested asked to stop (the trace ends there)
 };
 
 std::string_view to_string(RunStatus status);

@@ -217,8 +217,10 @@ struct MissionRun {
 };
 
 /// Builds, runs (seeded with config.seed) and collects a mission. `progress` (optional) is called
-/// from the control tick about once per simulated second with the time and the location name.
+/// from the control tick about once per simulated second with the time and the location name;
+/// `stop_requested` (optional) as SimulationOptions::stop_requested (status kInterrupted).
 MissionRun run_mission(const MissionConfig& config,
-                       const std::function<void(double time_s, const std::string& location)>& progress = {});
+                       const std::function<void(double time_s, const std::string& location)>& progress = {},
+                       std::function<bool()> stop_requested = {});
 
 }  // namespace trady
