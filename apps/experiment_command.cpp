@@ -46,9 +46,25 @@ constexpr double kPaperRiseWith_m = 0.065;
 constexpr double kPaperRiseWithout_m = 0.39;
 constexpr double kPaperJumpWithout_n = 5.0;
 
-struct TransitionRun {
-  const char* key;    // with_transition / without_transition
+// One cell of the ablation: a unit z allocation (equation:lambda_z or as flown) with or without
+// the thrust transition (equation:trans_lambda); everything else as the scenario says.
+struct TransitionVariant {
+  UnitZAllocation allocation;
+  bool transition;
+  const char* key;    // output directory and JSON key
   const char* title;  // table header
+};
+
+constexpr TransitionVariant kTransitionVariants[] = {
+    {UnitZAllocation::kEquation, true, "equation_with_transition", "equation, with W"},
+    {UnitZAllocation::kEquation, false, "equation_without_transition", "equation, without W"},
+    {UnitZAllocation::kAsFlown, true, "as_flown_with_transition", "as flown, with W"},
+    {UnitZAllocation::kAsFlown, false, "as_flown_without_transition", "as flown, without W"},
+};
+
+struct TransitionRun {
+  const char* key;
+  const char* title;
   MissionRun run;
   MissionSummary summary;
 };
@@ -96,6 +112,10 @@ nlohmann::json comparison_json(const std::vector<TransitionRun>& runs) {
     nlohmann::json summary = mission_summary_json(r.run, r.summary);
     summary.erase("scenario_yaml");  // in each run's summary.json and scenario.yaml
     j["runs"][r.key] = summary;
+  }
+  j["variants"] = nlohmann::json::array();
+  for (const TransitionVariant& v : kTransitionVariants) {
+    j["variants"].push_back({{"key", v.key}, {"z_allocation", to_string(v.allocation)}, {"transition", v.transition}});
   }
   j["paper"] = {
       {"with_transition", {{"max_rise_m", kPaperRiseWith_m}}},
@@ -201,20 +221,26 @@ ExperimentCommand add_experiment_command(CLI::App& app, ExperimentCommandOptions
       ->capture_default_str();
 
   command.transition = experiment->add_subcommand(
-      "transition", "the mission with and without the thrust transition: the switches side by side with the paper");
+      "transition",
+      "the mission with both unit z allocations, each with and without the thrust transition: the switches side by "
+      "side with the paper");
   CLI::App* t = command.transition;
   t->add_option("SCENARIO", options.scenario_path, "scenario file (default: the embedded default scenario)")
       ->type_name("");
   t->add_option("--out", options.output_directory,
-                "write with_transition/, without_transition/ (each as `simulate --out`) and comparison.json here")
+                "write one directory per run (equation_with_transition/, …, each as `simulate --out`) and "
+                "comparison.json here")
       ->type_name("DIR");
   add_override_options(t, options.mission, false);
   t->add_flag("--json", options.json, "print the comparison as JSON instead of tables");
   t->add_flag("--quiet", options.quiet, "no progress lines on stderr");
   t->add_flag("--no-plots", options.no_plots, "with --out: do not run gnuplot");
   t->footer(
-      "Both runs use the same scenario and seed; only controllers.transition.enabled differs.\n"
-      "Exit codes: 0 both runs ended complete or in Abort (a safe, deliberate end); 4 a run is incomplete or\n"
+      "The four runs use the same scenario and seed; only controllers.unit.z_allocation (equation: equation:lambda_z;\n"
+      "as_flown: the sum of the thrust magnitudes equals the collective force, as the makers' code did before\n"
+      "equation:lambda_z) and controllers.transition.enabled differ. The carry-over rule and W's rate are the\n"
+      "scenario's (scenarios/paper_as_flown.yaml selects the makers' choices).\n"
+      "Exit codes: 0 every run ended complete or in Abort (a safe, deliberate end); 4 a run is incomplete or\n"
       "the simulator failed; 2 a usage error, a bad scenario or an unwritable output directory.");
   return command;
 }
@@ -308,24 +334,27 @@ int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& ou
 
 int run_experiment_transition(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
-  MissionConfig with = load_mission_config(options.scenario_path, options.mission);
-  with.controllers.transition.enabled = true;
-  MissionConfig without = with;
-  without.controllers.transition.enabled = false;
+  const MissionConfig base = load_mission_config(options.scenario_path, options.mission);
+  std::vector<MissionConfig> configs;
+  for (const TransitionVariant& v : kTransitionVariants) {
+    MissionConfig c = base;
+    c.controllers.unit.z_allocation = v.allocation;
+    c.controllers.transition.enabled = v.transition;
+    configs.push_back(std::move(c));
+  }
 
   const bool write = !options.output_directory.empty();
   const fs::path dir(options.output_directory);
   if (write) {
-    prepare_output_directory((dir / "with_transition").string());
-    prepare_output_directory((dir / "without_transition").string());
+    for (const TransitionVariant& v : kTransitionVariants) prepare_output_directory((dir / v.key).string());
   }
 
   std::vector<TransitionRun> runs;
-  for (auto [config, key, title] : {std::tuple{&with, "with_transition", "with transition"},
-                                    std::tuple{&without, "without_transition", "without transition"}}) {
-    MissionRun run = run_mission_with_progress(*config, options.quiet, err, std::string("(") + title + ") ");
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const TransitionVariant& v = kTransitionVariants[i];
+    MissionRun run = run_mission_with_progress(configs[i], options.quiet, err, std::string("(") + v.title + ") ");
     MissionSummary summary = summarize(run);
-    runs.push_back({key, title, std::move(run), std::move(summary)});
+    runs.push_back({v.key, v.title, std::move(run), std::move(summary)});
   }
 
   const nlohmann::json comparison = comparison_json(runs);
@@ -333,9 +362,13 @@ int run_experiment_transition(const ExperimentCommandOptions& options, std::ostr
     out << comparison.dump(2) << '\n';
   } else {
     const MissionSummary& s = runs.front().summary;
-    out << "thrust transition (equation:trans_lambda) on and off: mission '" << s.name << "' ("
-        << (options.scenario_path.empty() ? std::string("embedded default scenario") : options.scenario_path)
-        << "), seed " << s.seed << ", " << s.semantics << " guards\n\n";
+    const MissionConfig& c = runs.front().run.config;
+    out << "thrust transition (equation:trans_lambda) on and off, for both unit z allocations: mission '" << s.name
+        << "' (" << (options.scenario_path.empty() ? std::string("embedded default scenario") : options.scenario_path)
+        << "), seed " << s.seed << ", " << s.semantics << " guards, carry-over rule "
+        << to_string(c.controllers.carry_over.rule) << ", W rate "
+        << format_fixed(c.controllers.transition.rate_per_cycle, 3) << " per "
+        << format_fixed(1000.0 * c.controllers.transition_cycle_s, 0) << " ms cycle\n\n";
     print_switch_comparison(out, runs, true);
     out << '\n';
     print_switch_comparison(out, runs, false);

@@ -57,6 +57,9 @@ controllers:
     attitude: {angle: [300, 300, 250], rate: [1, 1, 50], integral: [2, 2, 20], input: 1, force: [100, 100, 100]}  # LQI weights (FACTS; yaw integral 20, see docs/modeling.md)
     max_target_tilt_rad: 0.5
     attitude_integral_limit_rad_s: [0.5, 0.5, 0.5]
+    # equation: λ_z = f_z/(m g) λ_s (equation:lambda_z); as_flown: Σλ_z = f_z, the rotors' tilt
+    # ignored (the makers' code before equation:lambda_z; scenarios/paper_as_flown.yaml)
+    z_allocation: equation
   assembled:                   # fully-actuated flight control, pseudo-inverse allocation (equation:Qinv)
     position: {kp: [4, 4, 4], ki: [2, 2, 2], kd: [3, 3, 3], integral_limit: [2, 2, 19.62], output_limit: null}
     attitude: {kp: [60, 60, 30], ki: [40, 40, 15], kd: [12, 12, 10], integral_limit: [10, 10, 10], output_limit: null}
@@ -64,7 +67,9 @@ controllers:
   # equation:trans_lambda with W = 1 − 1/(a k + 1) (equation:weight_func), a = 0.9 per 0.025 s cycle;
   # the transition locations end at W = 0.99 (110 cycles, 2.75 s).
   transition: {enabled: true, rate_per_cycle: 0.9, cycle_s: 0.025, settle_weight: 0.99}
-  carry_over: {position: true, attitude: false}   # only the gravity-holding integral (FACTS)
+  # ours: the position integral term as an acceleration (here: only the gravity-holding one);
+  # makers: only the z error integral, times the new z gain
+  carry_over: {rule: ours, position: true, attitude: false}
 
 disturbances:
   gust: {enabled: true, scale: 1, mean_n: [0, 0, 0], sigma_n: [0.03, 0.03, 0.02], correlation_time_s: 1.0}

@@ -135,6 +135,7 @@ ControllerIntegrals FullyActuatedController::export_integrals() const {
   ControllerIntegrals out;
   out.position_accel_mps2 = position_pid_.integral_term();
   out.attitude_torque_nm = model_.inertia_kgm2 * Eigen::Vector3d(attitude_pid_.integral_term());
+  out.position_ki = position_pid_.ki();
   return out;
 }
 

@@ -134,7 +134,7 @@ UnderActuatedCommand UnderActuatedController::update_position(const EstimatedSta
 
   // 3. Collective force along the {C} z axis and its thrusts along λ_s (equation:lambda_z).
   cmd.collective_force_n = rotation_wc.col(2).dot(cmd.desired_force_world_n);
-  cmd.collective_thrusts_n = (cmd.collective_force_n / (model_.mass_kg * model_.gravity_mps2)) * model_.static_thrust_n;
+  cmd.collective_thrusts_n = (cmd.collective_force_n * collective_gain()) * model_.static_thrust_n;
   return cmd;
 }
 
@@ -172,6 +172,15 @@ UnderActuatedOutput UnderActuatedController::attitude_stage(const EstimatedState
   return out;
 }
 
+double UnderActuatedController::collective_gain() const {
+  return gains_.z_allocation == UnitZAllocation::kAsFlown ? 1.0 / model_.static_thrust_n.sum()
+                                                          : 1.0 / (model_.mass_kg * model_.gravity_mps2);
+}
+
+const char* to_string(UnitZAllocation allocation) {
+  return allocation == UnitZAllocation::kAsFlown ? "as_flown" : "equation";
+}
+
 void UnderActuatedController::reset() {
   position_pid_.reset();
   attitude_integral_.setZero();
@@ -189,6 +198,7 @@ void UnderActuatedController::set_attitude_integral(const Eigen::Vector3d& integ
 ControllerIntegrals UnderActuatedController::export_integrals() const {
   ControllerIntegrals out;
   out.position_accel_mps2 = position_integral_term();
+  out.position_ki = position_pid_.ki();
   const Eigen::Vector3d torque_c = model_.q_rot_c * (lqi_.integral_gain() * attitude_integral_);
   out.attitude_torque_nm = model_.rotation_c.transpose() * torque_c;
   return out;

@@ -189,7 +189,8 @@ void Parser::controllers(const Entry& entry, ControllerConfig& c) {
   read(m, "control_period_s", c.control_period_s);
   read(m, "position_period_s", c.position_period_s);
   if (const Entry* e = find(m, "unit")) {
-    const Entries u = map(*e, {"position", "attitude", "max_target_tilt_rad", "attitude_integral_limit_rad_s"});
+    const Entries u =
+        map(*e, {"position", "attitude", "max_target_tilt_rad", "attitude_integral_limit_rad_s", "z_allocation"});
     if (const Entry* p = find(u, "position")) pid(*p, c.unit.position);
     if (const Entry* a = find(u, "attitude")) {
       const Entries w = map(*a, {"angle", "rate", "integral", "input", "force"});
@@ -201,6 +202,19 @@ void Parser::controllers(const Entry& entry, ControllerConfig& c) {
     }
     read(u, "max_target_tilt_rad", c.unit.max_target_tilt_rad);
     read(u, "attitude_integral_limit_rad_s", c.unit.attitude_integral_limit_rad_s);
+    if (const Entry* z = find(u, "z_allocation")) {
+      const std::string v = text(*z);
+      if (v == to_string(UnitZAllocation::kEquation)) {
+        c.unit.z_allocation = UnitZAllocation::kEquation;
+      } else if (v == to_string(UnitZAllocation::kAsFlown)) {
+        c.unit.z_allocation = UnitZAllocation::kAsFlown;
+      } else {
+        fail(*z,
+             "expected equation (λ_z = f_z/(m g) λ_s, equation:lambda_z) or as_flown (Σλ_z = f_z, the rotors' "
+             "tilt ignored), got '" +
+                 v + "'");
+      }
+    }
   }
   if (const Entry* e = find(m, "assembled")) {
     const Entries a = map(*e, {"position", "attitude", "pseudo_inverse_tolerance"});
@@ -216,7 +230,20 @@ void Parser::controllers(const Entry& entry, ControllerConfig& c) {
     read(t, "settle_weight", c.transition_settle_weight);
   }
   if (const Entry* e = find(m, "carry_over")) {
-    const Entries k = map(*e, {"position", "attitude"});
+    const Entries k = map(*e, {"rule", "position", "attitude"});
+    if (const Entry* r = find(k, "rule")) {
+      const std::string v = text(*r);
+      if (v == to_string(CarryOverRule::kOurs)) {
+        c.carry_over.rule = CarryOverRule::kOurs;
+      } else if (v == to_string(CarryOverRule::kMakers)) {
+        c.carry_over.rule = CarryOverRule::kMakers;
+      } else {
+        fail(*r,
+             "expected ours (the position integral term as an acceleration, the attitude one if enabled) or "
+             "makers (only the z error integral, times the new z gain), got '" +
+                 v + "'");
+      }
+    }
     read(k, "position", c.carry_over.position);
     read(k, "attitude", c.carry_over.attitude);
   }
@@ -660,6 +687,7 @@ std::string to_yaml(const MissionConfig& c) {
   w.close();
   w.value("max_target_tilt_rad", k.unit.max_target_tilt_rad);
   w.value("attitude_integral_limit_rad_s", yaml_list(k.unit.attitude_integral_limit_rad_s));
+  w.value("z_allocation", std::string(to_string(k.unit.z_allocation)));
   w.close();
   w.open("assembled");
   write_pid(w, "position", k.assembled.position);
@@ -673,6 +701,7 @@ std::string to_yaml(const MissionConfig& c) {
   w.value("settle_weight", k.transition_settle_weight);
   w.close();
   w.open("carry_over");
+  w.value("rule", std::string(to_string(k.carry_over.rule)));
   w.value("position", yaml_bool(k.carry_over.position));
   w.value("attitude", yaml_bool(k.carry_over.attitude));
   w.close();

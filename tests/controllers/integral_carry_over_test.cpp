@@ -91,5 +91,64 @@ TEST(IntegralCarryOver, PolicyDropsWhatItDoesNotCarry) {
   EXPECT_TRUE(carry_over(in, {true, true}, yaw_pi).attitude_torque_nm.isApprox(Eigen::Vector3d(-0.1, -0.2, 0.3)));
 }
 
+TEST(IntegralCarryOver, MakersRuleCarriesOnlyTheZErrorIntegralTimesTheNewGain) {
+  ControllerIntegrals in;
+  in.position_accel_mps2 = Eigen::Vector3d(1, 2, 3);
+  in.attitude_torque_nm = Eigen::Vector3d(0.1, 0.2, 0.3);
+  in.position_ki = Eigen::Vector3d(1, 1, 2);  // ∫e_z = 3 / 2 = 1.5 m·s
+  CarryOverPolicy makers;
+  makers.rule = CarryOverRule::kMakers;
+  makers.attitude = true;  // ignored by the makers' rule
+  const ControllerIntegrals out = carry_over(in, makers, Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 5, 4));
+  EXPECT_EQ(out.position_accel_mps2, Eigen::Vector3d(0, 0, 6));  // 4 × 1.5
+  EXPECT_TRUE(out.attitude_torque_nm.isZero());
+  EXPECT_EQ(out.position_ki, Eigen::Vector3d(5, 5, 4));
+  // the error integral is clamped at ≥ 0, and an exporter without a z gain carries nothing
+  in.position_accel_mps2.z() = -3.0;
+  EXPECT_EQ(carry_over(in, makers, Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 5, 4)).position_accel_mps2.z(), 0.0);
+  in.position_accel_mps2.z() = 3.0;
+  in.position_ki.z() = 0.0;
+  EXPECT_EQ(carry_over(in, makers, Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 5, 4)).position_accel_mps2.z(), 0.0);
+  // the controllers export their gains
+  const Pair p;
+  UnderActuatedController unit(p.unit, {}, kPeriod_s);
+  EXPECT_EQ(unit.export_integrals().position_ki, Eigen::Vector3d(UnderActuatedGains::default_position_gains().ki));
+  FullyActuatedController whole(p.whole, {}, kPeriod_s);
+  EXPECT_EQ(whole.export_integrals().position_ki, Eigen::Vector3d(FullyActuatedGains::default_position_gains().ki));
+}
+
+TEST(IntegralCarryOver, AsFlownAllocationSettlesAtGOverEtaAndTheAssembledPairPaysTheSurplus) {
+  // η = m g / Σλ_s, the tilted rotors' vertical efficiency, from the model alone.
+  const Pair p;
+  const double eta = p.unit.mass_kg * p.unit.gravity_mps2 / p.unit.static_thrust_n.sum();
+  ASSERT_LT(eta, 1.0);
+  UnderActuatedGains as_flown;
+  as_flown.z_allocation = UnitZAllocation::kAsFlown;
+  UnderActuatedController equation_unit(p.unit, {}, kPeriod_s);
+  UnderActuatedController flown_unit(p.unit, as_flown, kPeriod_s);
+  EXPECT_DOUBLE_EQ(equation_unit.collective_gain(), 1.0 / (p.unit.mass_kg * p.unit.gravity_mps2));
+  EXPECT_DOUBLE_EQ(flown_unit.collective_gain(), 1.0 / p.unit.static_thrust_n.sum());
+  // GIVEN each unit hovering on its z integral: g with equation:lambda_z, g/η as flown
+  equation_unit.set_position_integral_term(Eigen::Vector3d(0.0, 0.0, kG));
+  flown_unit.set_position_integral_term(Eigen::Vector3d(0.0, 0.0, kG / eta));
+  const UnderActuatedOutput eq = equation_unit.update(level_unit(p.unit), {});
+  const UnderActuatedOutput af = flown_unit.update(level_unit(p.unit), {});
+  // THEN both put λ_s on the rotors: Σλ_z = Σλ_s
+  EXPECT_TRUE(eq.collective_thrusts_n.isApprox(p.unit.static_thrust_n, 1e-12));
+  EXPECT_TRUE(af.collective_thrusts_n.isApprox(p.unit.static_thrust_n, 1e-12));
+  EXPECT_NEAR(af.collective_thrusts_n.sum(), af.collective_force_n, 1e-12);
+  // WHEN the as-flown integral carries into the assembled controller (either rule: equal z gains)
+  for (const CarryOverRule rule : {CarryOverRule::kOurs, CarryOverRule::kMakers}) {
+    CarryOverPolicy policy;
+    policy.rule = rule;
+    FullyActuatedController whole(p.whole, {}, kPeriod_s);
+    whole.import_integrals(carry_over(flown_unit.export_integrals(), policy, Eigen::Matrix3d::Identity(),
+                                      FullyActuatedGains::default_position_gains().ki));
+    // THEN the pair asks for m_pair g/η: a surplus of m_pair g (1/η − 1) over its weight
+    const FullyActuatedOutput out = whole.update({}, {});
+    EXPECT_NEAR(out.force_world_n.z(), p.whole.mass_kg * kG / eta, 1e-9) << to_string(rule);
+  }
+}
+
 }  // namespace
 }  // namespace trady

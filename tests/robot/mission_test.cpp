@@ -11,6 +11,7 @@
 
 #include "trady/automata/simulation_options.hpp"
 #include "trady/automata/simulator.hpp"
+#include "trady/controllers/dynamics_models.hpp"
 #include "trady/robot/mission.hpp"
 #include "trady/robot/mission_report.hpp"
 
@@ -307,6 +308,54 @@ TEST(MissionInputs, OperatorDisassembleAndSensorDropout) {
   m.run_until(40.0);
   EXPECT_TRUE(contains(m.labels(), "operator_disassemble")) << joined(m.labels());
   EXPECT_EQ(m.location(), loc::kComplete) << joined(m.labels());
+}
+
+// The thrust jump of the paper's sec. Stability of System Switching, as the makers' code explains it:
+// with the as-flown unit z allocation (Σλ_z = f_z) each unit's z integral holds g/η instead of g,
+// η = m g / Σλ_s the vertical efficiency of its tilted rotors, and the assembled pseudo-inverse,
+// which accounts for the tilt, turns that surplus into a jump; equation:lambda_z has none.
+TEST(MissionSwitch, AsFlownAllocationCarriesTheTiltSurplusIntoAThrustJump) {
+  const UnderActuatedModel unit = under_actuated_model(MissionConfig::paper_default().female.model);
+  const double eta = unit.mass_kg * unit.gravity_mps2 / unit.static_thrust_n.sum();
+  ASSERT_LT(eta, 0.97);  // the tilt matters
+  struct Case {
+    UnitZAllocation allocation;
+    bool transition;
+    SwitchRecord docking;
+  };
+  std::vector<Case> cases{{UnitZAllocation::kEquation, false, {}},
+                          {UnitZAllocation::kAsFlown, false, {}},
+                          {UnitZAllocation::kAsFlown, true, {}}};
+  for (Case& k : cases) {
+    MissionConfig c = MissionConfig::paper_default();
+    c.controllers.unit.z_allocation = k.allocation;
+    c.controllers.transition.enabled = k.transition;
+    c.end_time_s = 16.0;  // past the docking switch
+    const MissionRun run = run_mission(c);
+    ASSERT_FALSE(run.log.switches.empty()) << to_string(k.allocation) << ": no switch by 16 s, seed " << c.seed;
+    k.docking = run.log.switches.front();
+    ASSERT_TRUE(k.docking.to_assembled);
+  }
+  const SwitchRecord& equation = cases[0].docking;
+  const SwitchRecord& as_flown = cases[1].docking;
+  // Each unit's z integral before the switch: its ratio between the allocations is 1/η (both
+  // settled after 13 s of flight; gusts and noise move each by well under 1 %).
+  for (int u = 0; u < 2; ++u) {
+    EXPECT_NEAR(as_flown.position_integral_before_mps2[u].z() / equation.position_integral_before_mps2[u].z(),
+                1.0 / eta, 0.01 / eta)
+        << "unit " << u << ", η = " << eta;
+  }
+  // The jump: small with equation:lambda_z, several newtons as flown — at least half the surplus
+  // the carried acceleration implies for the pair's weight, m_pair g (1/η − 1).
+  const double pair_weight_n = 2.0 * unit.mass_kg * unit.gravity_mps2;
+  const double surplus_n = pair_weight_n * (1.0 / eta - 1.0);
+  EXPECT_LT(std::abs(equation.total_new_applied_n - equation.total_before_n), 0.1 * surplus_n);
+  EXPECT_GT(as_flown.total_new_applied_n - as_flown.total_before_n, 0.5 * surplus_n)
+      << "before " << as_flown.total_before_n << " N, after " << as_flown.total_new_applied_n << " N";
+  // W(t) starts the assembled command at S_unit: no jump at the switch itself.
+  const SwitchRecord& smoothed = cases[2].docking;
+  EXPECT_GT(smoothed.total_new_raw_n - smoothed.total_before_n, 0.5 * surplus_n);
+  EXPECT_NEAR(smoothed.total_new_applied_n, smoothed.total_before_n, 1e-9);
 }
 
 }  // namespace

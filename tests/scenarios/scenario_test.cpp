@@ -162,6 +162,8 @@ class Comparison {
     number("controllers.transition.rate_per_cycle", ka.transition.rate_per_cycle, kb.transition.rate_per_cycle);
     number("controllers.transition.cycle_s", ka.transition_cycle_s, kb.transition_cycle_s);
     number("controllers.transition.settle_weight", ka.transition_settle_weight, kb.transition_settle_weight);
+    flag("controllers.unit.z_allocation", ka.unit.z_allocation == kb.unit.z_allocation, true);
+    flag("controllers.carry_over.rule", ka.carry_over.rule == kb.carry_over.rule, true);
     flag("controllers.carry_over.position", ka.carry_over.position, kb.carry_over.position);
     flag("controllers.carry_over.attitude", ka.carry_over.attitude, kb.carry_over.attitude);
 
@@ -324,6 +326,8 @@ MissionConfig everything_changed() {
   k.transition_settle_weight = 0.95;
   k.carry_over.position = false;
   k.carry_over.attitude = true;
+  k.carry_over.rule = CarryOverRule::kMakers;
+  k.unit.z_allocation = UnitZAllocation::kAsFlown;
 
   DisturbanceConfig& d = c.disturbances;
   d.gust.enabled = false;

@@ -368,18 +368,20 @@ void control_tick(const MissionModel& m, Tick& tick) {
     record.position_integral_before_mps2 = integrals(memory.assembled_mode);
     const Eigen::Matrix3d female_rot = m.models.female_in_pair.rotation();
     const Eigen::Matrix3d male_rot = m.models.male_in_pair.rotation();
+    const Eigen::Vector3d unit_ki = c.controllers.unit.position.ki;
+    const Eigen::Vector3d assembled_ki = c.controllers.assembled.position.ki;
     if (want_assembled) {
       memory.female_copy->reset();
       memory.male_copy->reset();
       memory.female_copy->import_integrals(
-          carry_over(memory.female->export_integrals(), c.controllers.carry_over, female_rot));
+          carry_over(memory.female->export_integrals(), c.controllers.carry_over, female_rot, assembled_ki));
       memory.male_copy->import_integrals(
-          carry_over(memory.male->export_integrals(), c.controllers.carry_over, male_rot));
+          carry_over(memory.male->export_integrals(), c.controllers.carry_over, male_rot, assembled_ki));
     } else {
       const ControllerIntegrals f =
-          carry_over(memory.female_copy->export_integrals(), c.controllers.carry_over, female_rot.transpose());
+          carry_over(memory.female_copy->export_integrals(), c.controllers.carry_over, female_rot.transpose(), unit_ki);
       const ControllerIntegrals mm =
-          carry_over(memory.male_copy->export_integrals(), c.controllers.carry_over, male_rot.transpose());
+          carry_over(memory.male_copy->export_integrals(), c.controllers.carry_over, male_rot.transpose(), unit_ki);
       memory.female->reset();
       memory.male->reset();
       memory.female->import_integrals(f);
@@ -1040,14 +1042,16 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   prototype.male_gust = std::make_shared<GustProcess>(c.disturbances.gust);
   // The units start hovering as after take-off, their integral terms converged (sec. System
   // Switching: model errors are compensated during take-off): the position integral commands the
-  // acceleration with which the model's λ_s lifts the true weight through the true rotors
-  // (m a η̄ = m_true g, η̄ the λ_s-weighted efficiency), the attitude integral cancels the torque
+  // acceleration for which the unit's z allocation asks for the λ_s multiple that lifts the true
+  // weight through the true rotors (λ_s m_true/(m η̄), η̄ the λ_s-weighted efficiency; with the
+  // as-flown allocation that acceleration is g/η larger than g), the attitude integral cancels the torque
   // those thrusts produce on the true airframe; the rotors start at the first command.
   auto take_off = [&](UnderActuatedController& controller, const UnitConfig& u, const UnderActuatedModel& model,
                       const RotorConfiguration& true_rotors, int offset, int first_rotor) {
     const double eta = u.efficiency.dot(model.static_thrust_n) / model.static_thrust_n.sum();
-    const double accel = model.gravity_mps2 * u.mass_scale / eta;
-    const Eigen::Vector4d hover = model.static_thrust_n * (accel / model.gravity_mps2);
+    const Eigen::Vector4d hover = model.static_thrust_n * (u.mass_scale / eta);
+    // λ_z = s m a λ_s (s: the unit's z allocation) must give the hover thrusts.
+    const double accel = (u.mass_scale / eta) / (controller.collective_gain() * model.mass_kg);
     const Eigen::Vector4d delivered = u.efficiency.cwiseProduct(hover);
     ControllerIntegrals integrals;
     integrals.position_accel_mps2 = Eigen::Vector3d(0.0, 0.0, accel);

@@ -56,6 +56,8 @@ class VectorPid {
 
   [[nodiscard]] int axes() const { return static_cast<int>(kp_.size()); }
   [[nodiscard]] double period_s() const { return period_s_; }
+  /// The integral gain per axis.
+  [[nodiscard]] const PidVector& ki() const { return ki_; }
 
  private:
   void check_size(const Eigen::Ref<const Eigen::VectorXd>& v, const char* what) const;

@@ -24,6 +24,20 @@ struct UnderActuatedModel {
   double gravity_mps2 = 9.81;                                ///< g > 0 (only in equation:lambda_z)
 };
 
+/// How the unit turns the collective force f_z into the collective thrusts λ_z along λ_s.
+enum class UnitZAllocation {
+  /// λ_z = f_z/(m g) · λ_s (equation:lambda_z): at f_z = m g the rotors give λ_s, whose vertical
+  /// component carries m g, so the z integral term settles at g.
+  kEquation,
+  /// λ_z = f_z/Σλ_s · λ_s: the sum of the thrust magnitudes equals f_z, the rotors' tilt ignored
+  /// (the makers' unit code before the fix that introduced equation:lambda_z). Hovering then needs
+  /// f_z = Σλ_s = m g/η, η = m g/Σλ_s the vertical efficiency, so the z integral term settles at g/η.
+  kAsFlown,
+};
+
+/// The scenario names: "equation", "as_flown".
+[[nodiscard]] const char* to_string(UnitZAllocation allocation);
+
 /// Gains and limits. The position PID acts on e_r = r_des − r in {W} and outputs an acceleration
 /// [m/s²]; there is no gravity feed-forward: its z integral term must reach g (equation:des_f).
 struct UnderActuatedGains {
@@ -37,6 +51,7 @@ struct UnderActuatedGains {
   /// Period of update_attitude() [s]; 0 = the position period. The makers run the position loop at
   /// 40 Hz on the onboard computer and the attitude loop at 1 kHz on the flight controller.
   double attitude_period_s = 0.0;
+  UnitZAllocation z_allocation = UnitZAllocation::kEquation;
 
   /// kp = (3, 3, 4) s⁻², ki = (1, 1, 2) s⁻³, kd = (2.5, 2.5, 3) s⁻¹, |Ki∫e| ≤ (2, 2, 2g) m/s²: closed-loop
   /// poles of s³ + kd s² + kp s + ki at −0.5, −1 ± i (x, y) and −1, −1 ± i (z)
@@ -85,7 +100,8 @@ struct UnderActuatedOutput {
 ///     typesetting slip, since the angle must change sign with f_x), both clamped to
 ///     ±max_target_tilt_rad. The paper writes f_des in the body frame; using the yaw-only heading
 ///     frame (as in Lee et al. 2010, which the paper follows) keeps the targets absolute angles.
-///  3. f_z = (R_WC b)ᵀ f_des with b = (0, 0, 1); λ_z = f_z/(mg) λ_s (equation:lambda_z).
+///  3. f_z = (R_WC b)ᵀ f_des with b = (0, 0, 1); λ_z = f_z/(mg) λ_s (equation:lambda_z), or
+///     f_z/Σλ_s λ_s with UnitZAllocation::kAsFlown.
 ///  4. x from e = α_des − α of {C} (yaw wrapped), ė = −ω_C (desired rates zero; body rates stand in
 ///     for Euler-angle rates, as in the linearisation), ∫e += e T (clamped); λ_rot = K x + Q'_rot⁺(ω_C × I_C ω_C).
 ///  5. λ = λ_z + λ_rot, clipped to [0, λ_max].
@@ -110,6 +126,9 @@ class UnderActuatedController {
 
   /// Zeroes every integral and the PID memory.
   void reset();
+
+  /// s in λ_z = s f_z λ_s [1/N]: 1/(m g) (kEquation) or 1/Σλ_s (kAsFlown).
+  [[nodiscard]] double collective_gain() const;
 
   /// The integral terms in exchange units (see integral_carry_over.hpp).
   [[nodiscard]] ControllerIntegrals export_integrals() const;
