@@ -76,7 +76,8 @@ void require_finite(const EstimatedState& s) {
 }
 
 void require_finite(const UnderActuatedTarget& t) {
-  if (!t.position_m.allFinite() || !t.velocity_mps.allFinite() || !std::isfinite(t.yaw_rad)) {
+  if (!t.position_m.allFinite() || !t.velocity_mps.allFinite() || !std::isfinite(t.yaw_rad) ||
+      !t.level_roll_pitch_rad.allFinite()) {
     throw std::invalid_argument("UnderActuatedController::update: the target has a non-finite entry");
   }
 }
@@ -128,8 +129,10 @@ UnderActuatedCommand UnderActuatedController::update_position(const EstimatedSta
       Eigen::AngleAxisd(yaw_c, Eigen::Vector3d::UnitZ()).inverse() * cmd.desired_force_world_n;
   const double tilt = gains_.max_target_tilt_rad;
   const double roll_target =
+      target.level_roll_pitch_rad.x() +
       std::clamp(std::atan2(-f_heading.y(), std::hypot(f_heading.x(), f_heading.z())), -tilt, tilt);
-  const double pitch_target = std::clamp(std::atan2(f_heading.x(), f_heading.z()), -tilt, tilt);
+  const double pitch_target =
+      target.level_roll_pitch_rad.y() + std::clamp(std::atan2(f_heading.x(), f_heading.z()), -tilt, tilt);
   cmd.target_roll_pitch_yaw_rad = Eigen::Vector3d(roll_target, pitch_target, wrap_angle(target.yaw_rad));
 
   // 3. Collective force along the {C} z axis and its thrusts along λ_s (equation:lambda_z).

@@ -182,5 +182,30 @@ TEST(UnderActuatedController, FliesTheNonlinearUnitWithA1kHzAttitudeLoop) {
   EXPECT_LT(std::abs(r.final_yaw_error_rad), 0.01);
 }
 
+TEST(UnderActuatedController, LevelAttitudeOffsetsTheTargetsAndHoldsThatAttitudeWithoutTorque) {
+  // GIVEN a unit hovering on its integral with its {C} held at a tilt (as when docked and the pair is level)
+  const UnderActuatedModel m = unit_model();
+  const Eigen::Vector2d level(0.01, 0.0475);
+  UnderActuatedController controller(m, {}, kPeriod_s);
+  controller.set_position_integral_term(Eigen::Vector3d(0.0, 0.0, kG));
+  EstimatedState tilted;
+  tilted.attitude =
+      Eigen::Quaterniond(rotation_from_roll_pitch_yaw(Eigen::Vector3d(level.x(), level.y(), 0.0)) * m.rotation_c);
+  UnderActuatedTarget target;
+  target.level_roll_pitch_rad = level;
+  // WHEN one cycle runs at zero position error
+  const UnderActuatedOutput out = controller.update(tilted, target);
+  // THEN the targets are that tilt, and the attitude loop asks for no torque there
+  EXPECT_NEAR(out.target_roll_pitch_yaw_rad.x(), level.x(), 1e-6);
+  EXPECT_NEAR(out.target_roll_pitch_yaw_rad.y(), level.y(), 1e-6);
+  EXPECT_LT(out.rotational_thrusts_n.cwiseAbs().maxCoeff(), 1e-4);
+  // whereas without the offset the same state is an attitude error the loop pushes against
+  UnderActuatedController plain(m, {}, kPeriod_s);
+  plain.set_position_integral_term(Eigen::Vector3d(0.0, 0.0, kG));
+  EXPECT_GT(plain.update(tilted, {}).rotational_thrusts_n.cwiseAbs().maxCoeff(), 0.1);
+  target.level_roll_pitch_rad.x() = std::nan("");
+  EXPECT_THROW(controller.update(tilted, target), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace trady

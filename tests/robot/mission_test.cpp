@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -356,6 +357,41 @@ TEST(MissionSwitch, AsFlownAllocationCarriesTheTiltSurplusIntoAThrustJump) {
   const SwitchRecord& smoothed = cases[2].docking;
   EXPECT_GT(smoothed.total_new_raw_n - smoothed.total_before_n, 0.5 * surplus_n);
   EXPECT_NEAR(smoothed.total_new_applied_n, smoothed.total_before_n, 1e-9);
+}
+
+// Docked under unit control (to_unit, undocking) each unit holds its {C} at the tilt a level pair
+// gives it (UnderActuatedTarget::level_roll_pitch_rad), so the two attitude loops no longer push
+// against each other through the rigid coupling (0.047 rad each before). The pair still drifts while
+// two position loops tuned for one unit fly it, and the male sags after the release until its z
+// integral re-adapts to its own weight; both are bounded here (calm air, measured 0.25 m and 0.10 m).
+TEST(MissionSwitch, DockedUnderUnitControlTheExcursionIsBounded) {
+  MissionConfig c = MissionConfig::paper_default();
+  c.disturbances.gust.enabled = false;
+  c.disturbances.noise.enabled = false;
+  const MissionRun run = run_mission(c);
+  const MissionSummary s = summarize(run);
+  ASSERT_EQ(s.outcome, "complete") << s.message;
+  ASSERT_TRUE(s.release_time_s.has_value());
+  const MissionTable table = mission_table(run);
+  const std::size_t t = table.column("time_s"), fx = table.column("female_x"), fy = table.column("female_y"),
+                    mz = table.column("male_z");
+  std::optional<Eigen::Vector2d> start;
+  double drift_m = 0.0, male_sag_m = 0.0;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::vector<double>& row = table.rows[i];
+    const std::string& where = table.locations[i];
+    if (where == loc::kToUnit || where == loc::kUndocking) {
+      const Eigen::Vector2d p(row[fx], row[fy]);
+      if (!start) start = p;
+      drift_m = std::max(drift_m, (p - *start).norm());
+    }
+    if (row[t] > *s.release_time_s && row[t] < *s.release_time_s + 3.0) {
+      male_sag_m = std::max(male_sag_m, c.male.start_position_m.z() - row[mz]);
+    }
+  }
+  ASSERT_TRUE(start.has_value());
+  EXPECT_LT(drift_m, 0.3);
+  EXPECT_LT(male_sag_m, 0.15);
 }
 
 }  // namespace

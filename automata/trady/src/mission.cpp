@@ -11,6 +11,7 @@
 
 #include "trady/automata/builder.hpp"
 #include "trady/automata/simulator.hpp"
+#include "trady/controllers/attitude.hpp"
 #include "trady/controllers/dynamics_models.hpp"
 #include "trady/dynamics/docking_mechanism.hpp"
 #include "trady/dynamics/motor_model.hpp"
@@ -118,6 +119,10 @@ struct MissionModel {
   // Each unit's CoG frame in the pair as the controllers' model has it (nominal masses).
   Eigen::Isometry3d female_in_pair_nominal = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d male_in_pair_nominal = Eigen::Isometry3d::Identity();
+  // Roll and pitch of each unit's {C} when the docked pair is level (nominal model): the units'
+  // level attitude while docked under unit control (UnderActuatedTarget::level_roll_pitch_rad).
+  Eigen::Vector2d female_docked_level_rad = Eigen::Vector2d::Zero();
+  Eigen::Vector2d male_docked_level_rad = Eigen::Vector2d::Zero();
   double mechanism_time_s = 0.0;  // magnet and pegs both engaged
   double settle_time_s = 0.0;     // W reaches the settle weight
   std::vector<std::string> location_names;
@@ -409,13 +414,17 @@ void control_tick(const MissionModel& m, Tick& tick) {
     const bool position_tick =
         memory.ticks % std::lround(c.controllers.position_period_s / c.controllers.control_period_s) == 0;
     ++memory.ticks;
-    auto unit = [&](UnderActuatedController& controller, const EstimatedState& est, const FlightTarget& t) {
-      if (position_tick)
-        (void)controller.update_position(est, UnderActuatedTarget{t.position_m, t.velocity_mps, t.yaw_rad});
+    const bool docked = is_docked_location(name);
+    auto unit = [&](UnderActuatedController& controller, const EstimatedState& est, const FlightTarget& t,
+                    const Eigen::Vector2d& docked_level_rad) {
+      if (position_tick) {
+        const Eigen::Vector2d level = docked ? docked_level_rad : Eigen::Vector2d::Zero();
+        (void)controller.update_position(est, UnderActuatedTarget{t.position_m, t.velocity_mps, t.yaw_rad, level});
+      }
       return controller.update_attitude(est).unclipped_thrusts_n;
     };
-    desired.head<kUnitRotors>() = unit(*memory.female, female_est, targets.female);
-    desired.tail<kUnitRotors>() = unit(*memory.male, male_est, targets.male);
+    desired.head<kUnitRotors>() = unit(*memory.female, female_est, targets.female, m.female_docked_level_rad);
+    desired.tail<kUnitRotors>() = unit(*memory.male, male_est, targets.male, m.male_docked_level_rad);
   }
 
   // The thrust transition outside the controllers (equation:trans_lambda), each unit on its own rotors.
@@ -688,6 +697,12 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   mm.motors.efficiency = efficiency;
   mm.female_in_pair_nominal = cog_frame_in_pair(models.pair_nominal.female_pose, c.female.model);
   mm.male_in_pair_nominal = cog_frame_in_pair(models.pair_nominal.male_pose, c.male.model);
+  auto docked_level = [](const Eigen::Isometry3d& unit_in_pair, const Eigen::Matrix3d& rotation_c) {
+    // R_WC = R_z(ψ) R_PU R_Cᵀ: the roll and pitch do not depend on the pair's yaw ψ.
+    return Eigen::Vector2d(roll_pitch_yaw(unit_in_pair.rotation() * rotation_c.transpose()).head<2>());
+  };
+  mm.female_docked_level_rad = docked_level(mm.female_in_pair_nominal, models.female_rotation_c);
+  mm.male_docked_level_rad = docked_level(mm.male_in_pair_nominal, models.male_rotation_c);
   mm.female_rotors = models.female_truth.rotors_about_center_of_mass();
   mm.male_rotors = models.male_truth.rotors_about_center_of_mass();
   const MechanismConfig& mc = c.mechanism;

@@ -64,6 +64,11 @@ struct UnderActuatedTarget {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    ///< r_des in {W} [m]
   Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  ///< ṙ_des in {W} [m/s]
   double yaw_rad = 0.0;                                    ///< yaw of {C} [rad]
+  /// The roll and pitch of {C} at which the body counts as level, added to the targets of step 2
+  /// [rad]: zero for a unit flying alone. Docked under unit control, a level pair holds each unit's
+  /// {C} tilted (the CoG moved), and two units that each level their own {C} fight each other
+  /// through the rigid coupling; the planner passes that tilt so both hold one pair attitude.
+  Eigen::Vector2d level_roll_pitch_rad = Eigen::Vector2d::Zero();
 };
 
 /// What the position loop hands to the attitude loop.
@@ -100,6 +105,7 @@ struct UnderActuatedOutput {
 ///     typesetting slip, since the angle must change sign with f_x), both clamped to
 ///     ±max_target_tilt_rad. The paper writes f_des in the body frame; using the yaw-only heading
 ///     frame (as in Lee et al. 2010, which the paper follows) keeps the targets absolute angles.
+///     The target's level_roll_pitch_rad is added after the clamp.
 ///  3. f_z = (R_WC b)ᵀ f_des with b = (0, 0, 1); λ_z = f_z/(mg) λ_s (equation:lambda_z), or
 ///     f_z/Σλ_s λ_s with UnitZAllocation::kAsFlown.
 ///  4. x from e = α_des − α of {C} (yaw wrapped), ė = −ω_C (desired rates zero; body rates stand in
