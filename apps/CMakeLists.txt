@@ -4,6 +4,7 @@ add_executable(trady
   deploy_command.cpp
   example_command.cpp
   experiment_command.cpp
+  reproduce_command.cpp
   graph_command.cpp
   mission_outputs.cpp
   gnuplot_text.cpp

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mission_outputs.hpp"
+#include "paper_figures.hpp"
 #include "text_table.hpp"
 #include "trady/robot/flight_experiments.hpp"
 #include "trady/robot/mission_report.hpp"
@@ -41,18 +42,16 @@ nlohmann::json run_json(const FlightRunResult& r, double wall_s) {
           {"wall_time_s", wall_s}};
 }
 
-// The paper's figures for the switch (sec. Stability of System Switching).
-constexpr double kPaperRiseWith_m = 0.065;
-constexpr double kPaperRiseWithout_m = 0.39;
-constexpr double kPaperJumpWithout_n = 5.0;
+constexpr double kPaperRiseWith_m = paper::kRiseWithTransition_m;
+constexpr double kPaperRiseWithout_m = paper::kRiseWithoutTransition_m;
+constexpr double kPaperJumpWithout_n = paper::kJumpWithoutTransition_n;
 
-// One cell of the ablation: a unit z allocation (equation:lambda_z or as flown) with or without
-// the thrust transition (equation:trans_lambda); everything else as the scenario says.
+// The cells of the ablation, in order.
 struct TransitionVariant {
   UnitZAllocation allocation;
   bool transition;
-  const char* key;    // output directory and JSON key
-  const char* title;  // table header
+  const char* key;
+  const char* title;
 };
 
 constexpr TransitionVariant kTransitionVariants[] = {
@@ -62,19 +61,7 @@ constexpr TransitionVariant kTransitionVariants[] = {
     {UnitZAllocation::kAsFlown, false, "as_flown_without_transition", "as flown, without W"},
 };
 
-struct TransitionRun {
-  const char* key;
-  const char* title;
-  MissionRun run;
-  MissionSummary summary;
-};
-
-std::optional<SwitchSummary> first_switch(const MissionSummary& s, bool to_assembled) {
-  for (const SwitchSummary& w : s.switches) {
-    if (w.to_assembled == to_assembled) return w;
-  }
-  return std::nullopt;
-}
+using TransitionRun = TransitionAblationRun;
 
 nlohmann::json switch_json(const std::optional<SwitchSummary>& w, double max_thrust_n) {
   if (!w) return nullptr;
@@ -114,8 +101,8 @@ nlohmann::json comparison_json(const std::vector<TransitionRun>& runs) {
     j["runs"][r.key] = summary;
   }
   j["variants"] = nlohmann::json::array();
-  for (const TransitionVariant& v : kTransitionVariants) {
-    j["variants"].push_back({{"key", v.key}, {"z_allocation", to_string(v.allocation)}, {"transition", v.transition}});
+  for (const TransitionRun& r : runs) {
+    j["variants"].push_back({{"key", r.key}, {"z_allocation", to_string(r.allocation)}, {"transition", r.transition}});
   }
   j["paper"] = {
       {"with_transition", {{"max_rise_m", kPaperRiseWith_m}}},
@@ -201,6 +188,31 @@ int report_failures(const std::vector<FlightRunResult>& runs, std::ostream& err)
 
 }  // namespace
 
+std::optional<SwitchSummary> first_switch(const MissionSummary& s, bool to_assembled) {
+  for (const SwitchSummary& w : s.switches) {
+    if (w.to_assembled == to_assembled) return w;
+  }
+  return std::nullopt;
+}
+
+std::vector<TransitionAblationRun> run_transition_ablation(const MissionConfig& base, bool quiet, std::ostream& err) {
+  std::vector<TransitionAblationRun> runs;
+  for (const TransitionVariant& v : kTransitionVariants) {
+    TransitionAblationRun r;
+    r.allocation = v.allocation;
+    r.transition = v.transition;
+    r.key = v.key;
+    r.title = v.title;
+    MissionConfig c = base;
+    c.controllers.unit.z_allocation = v.allocation;
+    c.controllers.transition.enabled = v.transition;
+    r.run = run_mission_with_progress(c, quiet, err, "(" + r.title + ") ");
+    r.summary = summarize(r.run);
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
 ExperimentCommand add_experiment_command(CLI::App& app, ExperimentCommandOptions& options) {
   CLI::App* experiment = app.add_subcommand("experiment", "closed-loop flight experiments of the TRADY paper");
   experiment->require_subcommand(1);
@@ -252,14 +264,15 @@ int run_experiment_circle(const ExperimentCommandOptions& options, std::ostream&
   struct Row {
     FlightRunResult result;
     double wall_s;
-    const char* paper;
+    double paper_m;
   };
   std::vector<Row> rows;
-  for (auto [body, paper] : {std::pair{FlightBody::kFemaleUnit, "4.1"}, std::pair{FlightBody::kMaleUnit, "3.5"},
-                             std::pair{FlightBody::kAssembled, "0.83"}}) {
+  for (auto [body, paper_m] : {std::pair{FlightBody::kFemaleUnit, paper::kCircleRmseFemale_m},
+                               std::pair{FlightBody::kMaleUnit, paper::kCircleRmseMale_m},
+                               std::pair{FlightBody::kAssembled, paper::kCircleRmseAssembled_m}}) {
     const auto start = Clock::now();
     FlightRunResult r = run_circle(body, conditions, circle);
-    rows.push_back({std::move(r), std::chrono::duration<double>(Clock::now() - start).count(), paper});
+    rows.push_back({std::move(r), std::chrono::duration<double>(Clock::now() - start).count(), paper_m});
   }
   std::vector<FlightRunResult> results;
   for (const auto& row : rows) results.push_back(row.result);
@@ -287,7 +300,7 @@ int run_experiment_circle(const ExperimentCommandOptions& options, std::ostream&
   for (const auto& row : rows) {
     const auto& r = row.result;
     table.add_row({std::string(to_string(r.body)), std::string(to_string(r.status)),
-                   format_fixed(100.0 * r.position_rmse_m, 2), row.paper,
+                   format_fixed(100.0 * r.position_rmse_m, 2), format_fixed(100.0 * row.paper_m, 2),
                    format_fixed(100.0 * r.max_position_error_m, 2), format_fixed(r.max_tilt_rad, 3),
                    format_fixed(r.max_thrust_n, 2), std::to_string(r.statistics.steps), format_fixed(row.wall_s, 2)});
   }
@@ -320,12 +333,12 @@ int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& ou
   TextTable table({"body", "status", "max |yaw torque| [N·m]", "paper [N·m]", "max thrust [N]", "wall [s]"},
                   {TextTable::Align::kLeft, TextTable::Align::kLeft, TextTable::Align::kRight, TextTable::Align::kRight,
                    TextTable::Align::kRight, TextTable::Align::kRight});
-  const char* paper[] = {"0.28", "2.4"};
+  const double paper_nm[] = {paper::kYawTorqueUnit_nm, paper::kYawTorqueAssembled_nm};
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     table.add_row({i == 0 ? "unit" : "assembled", std::string(to_string(r.status)),
-                   format_fixed(r.max_abs_yaw_torque_nm, 3), paper[i], format_fixed(r.max_thrust_n, 2),
-                   format_fixed(walls[i], 2)});
+                   format_fixed(r.max_abs_yaw_torque_nm, 3), format_fixed(paper_nm[i], 2),
+                   format_fixed(r.max_thrust_n, 2), format_fixed(walls[i], 2)});
   }
   table.print(out);
   out << "\nassembled / unit: " << format_fixed(ratio, 1) << "× (paper ≈ 9×)\n";
@@ -335,27 +348,12 @@ int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& ou
 int run_experiment_transition(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   const MissionConfig base = load_mission_config(options.scenario_path, options.mission);
-  std::vector<MissionConfig> configs;
-  for (const TransitionVariant& v : kTransitionVariants) {
-    MissionConfig c = base;
-    c.controllers.unit.z_allocation = v.allocation;
-    c.controllers.transition.enabled = v.transition;
-    configs.push_back(std::move(c));
-  }
-
   const bool write = !options.output_directory.empty();
   const fs::path dir(options.output_directory);
   if (write) {
     for (const TransitionVariant& v : kTransitionVariants) prepare_output_directory((dir / v.key).string());
   }
-
-  std::vector<TransitionRun> runs;
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    const TransitionVariant& v = kTransitionVariants[i];
-    MissionRun run = run_mission_with_progress(configs[i], options.quiet, err, std::string("(") + v.title + ") ");
-    MissionSummary summary = summarize(run);
-    runs.push_back({v.key, v.title, std::move(run), std::move(summary)});
-  }
+  const std::vector<TransitionRun> runs = run_transition_ablation(base, options.quiet, err);
 
   const nlohmann::json comparison = comparison_json(runs);
   if (options.json) {

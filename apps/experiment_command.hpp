@@ -3,11 +3,15 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "simulate_command.hpp"
+#include "trady/robot/mission.hpp"
+#include "trady/robot/mission_report.hpp"
 
 namespace trady::cli {
 
@@ -30,6 +34,26 @@ struct ExperimentCommand {
   CLI::App* yaw = nullptr;
   CLI::App* transition = nullptr;
 };
+
+/// One run of the thrust-transition ablation: a unit z allocation (equation:lambda_z, or as the
+/// makers flew it) with or without the thrust transition (equation:trans_lambda).
+struct TransitionAblationRun {
+  UnitZAllocation allocation = UnitZAllocation::kEquation;
+  bool transition = true;
+  std::string key;    ///< output directory and JSON key, e.g. "as_flown_without_transition"
+  std::string title;  ///< table header, e.g. "as flown, without W"
+  MissionRun run;
+  MissionSummary summary;
+};
+
+/// The four runs of the ablation on `base` (same scenario and seed; only
+/// controllers.unit.z_allocation and controllers.transition.enabled differ), in the order
+/// equation with, equation without, as flown with, as flown without. Progress lines go to `err`
+/// unless `quiet`.
+std::vector<TransitionAblationRun> run_transition_ablation(const MissionConfig& base, bool quiet, std::ostream& err);
+
+/// The first switch of `summary` in the given direction, if any.
+std::optional<SwitchSummary> first_switch(const MissionSummary& summary, bool to_assembled);
 
 /// Registers `experiment circle`, `experiment yaw` and `experiment transition`; parsed values land in `options`.
 ExperimentCommand add_experiment_command(CLI::App& app, ExperimentCommandOptions& options);

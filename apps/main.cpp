@@ -13,6 +13,7 @@
 #include "experiment_command.hpp"
 #include "falsify_command.hpp"
 #include "graph_command.hpp"
+#include "reproduce_command.hpp"
 #include "rotors_command.hpp"
 #include "scenario_command.hpp"
 #include "simulate_command.hpp"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   const trady::cli::RotorsCommand rotors = trady::cli::add_rotors_command(app, rotors_options);
   trady::cli::ExperimentCommandOptions experiment_options;
   const trady::cli::ExperimentCommand experiment = trady::cli::add_experiment_command(app, experiment_options);
+  trady::cli::ReproduceCommandOptions reproduce_options;
+  CLI::App* const reproduce = trady::cli::add_reproduce_command(app, reproduce_options);
   trady::cli::SimulateCommandOptions simulate_options;
   CLI::App* simulate = trady::cli::add_simulate_command(app, simulate_options);
   trady::cli::ScenarioCommandOptions scenario_options;
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
     if (experiment.transition->parsed()) {
       return trady::cli::run_experiment_transition(experiment_options, std::cout, std::cerr);
     }
+    if (reproduce->parsed()) return trady::cli::run_reproduce(reproduce_options, std::cout, std::cerr);
     if (simulate->parsed()) return trady::cli::run_simulate_command(simulate_options, std::cout, std::cerr);
     if (scenario.show->parsed()) return trady::cli::run_scenario_show(std::cout);
     if (scenario.check->parsed()) return trady::cli::run_scenario_check(scenario_options, std::cout);

@@ -41,10 +41,6 @@ constexpr double kBarPeriod_s = 0.25;     // the progress bar is redrawn at most
 constexpr long kLogProgressPercent = 10;  // progress lines: one every 10 % of the runs
 constexpr int kBarWidth = 20;             // characters between the brackets
 
-constexpr const char* kReportMarkdownFile = "report.md";
-constexpr const char* kReportJsonFile = "report.json";
-constexpr const char* kRunsCsvFile = "runs.csv";
-
 std::string percent(double rate) { return format_fixed(100.0 * rate, 1) + " %"; }
 
 std::string interval_text(const BinomialInterval& i) {

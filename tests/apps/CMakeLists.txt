@@ -339,3 +339,14 @@ add_test(NAME cli_simulate_interrupt_writes_what_it_has
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_interrupt.sh $<TARGET_FILE:trady>
                  ${CMAKE_CURRENT_BINARY_DIR}/simulate_interrupt)
 set_tests_properties(cli_simulate_interrupt_writes_what_it_has PROPERTIES LABELS "cli" TIMEOUT 60)
+
+# trady reproduce --quick: every experiment of the paper ran and the report is complete (row groups,
+# files); no paper figure is asserted. About 15 s, so labelled long.
+set(reproduce_out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_out)
+trady_add_cli_test(reproduce_quick_report_is_complete
+                   ARGS reproduce|--quick|--quiet|--no-plots|--jobs|2|--out|${reproduce_out} CLEAN_DIR ${reproduce_out}
+                   REGEX "f_min,unit.*τ_min,assem.*score S.*circle RMSE, assembled.*yaw torque, assembled / unit.*as flown, without W.*assembly success \\(15 trials\\).*assembly success \\(100 runs\\).*docking time.*failures and their cause.*total [0-9.]+ s"
+                   FILES ${reproduce_out}/reproduce.md|${reproduce_out}/campaign_15/runs.csv|${reproduce_out}/campaign_100/report.json|${reproduce_out}/transition/as_flown_without_transition/summary.json
+                   JSON_FILES ${reproduce_out}/reproduce.json TIMEOUT 300)
+set_tests_properties(cli_reproduce_quick_report_is_complete PROPERTIES LABELS "cli;long")
+trady_add_cli_test(reproduce_help ARGS reproduce|--help REGEX "table:op_result.*Exit codes")

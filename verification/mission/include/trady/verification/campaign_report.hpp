@@ -16,6 +16,11 @@
 namespace trady {
 
 /// The paper's trials (sec. Experiment): 13 of 15 assemblies, 15 of 15 disassemblies, docking in 3–15 s.
+/// The files of a campaign's result directory.
+inline constexpr const char* kReportMarkdownFile = "report.md";
+inline constexpr const char* kReportJsonFile = "report.json";
+inline constexpr const char* kRunsCsvFile = "runs.csv";
+
 inline constexpr long kPaperTrials = 15;
 inline constexpr long kPaperAssemblySuccesses = 13;
 inline constexpr long kPaperDisassemblySuccesses = 15;
