@@ -14,6 +14,7 @@
 #include "mission_outputs.hpp"
 #include "paper_figures.hpp"
 #include "text_table.hpp"
+#include "trady/automata/atomic_file.hpp"
 #include "trady/robot/flight_experiments.hpp"
 #include "trady/robot/mission_report.hpp"
 
@@ -348,11 +349,9 @@ int run_experiment_yaw(const ExperimentCommandOptions& options, std::ostream& ou
 int run_experiment_transition(const ExperimentCommandOptions& options, std::ostream& out, std::ostream& err) {
   namespace fs = std::filesystem;
   const MissionConfig base = load_mission_config(options.scenario_path, options.mission);
-  const bool write = !options.output_directory.empty();
-  const fs::path dir(options.output_directory);
-  if (write) {
-    for (const TransitionVariant& v : kTransitionVariants) prepare_output_directory((dir / v.key).string());
-  }
+  // --out is replaced as a whole at the end (StagedDirectory): no file of an earlier run survives.
+  std::optional<StagedDirectory> staged;
+  if (!options.output_directory.empty()) staged.emplace(options.output_directory);
   const std::vector<TransitionRun> runs = run_transition_ablation(base, options.quiet, err);
 
   const nlohmann::json comparison = comparison_json(runs);
@@ -388,15 +387,18 @@ int run_experiment_transition(const ExperimentCommandOptions& options, std::ostr
         << " m; disassembly was safe either way.\n";
   }
 
-  if (write) {
+  if (staged) {
     std::ostream& log = options.json ? err : out;
     log << '\n';
+    const fs::path target(options.output_directory);
     for (const TransitionRun& r : runs) {
-      write_mission_directory((dir / r.key).string(), r.run, r.summary, options.no_plots, log, err);
+      const fs::path d = staged->path() / r.key;
+      fs::create_directories(d);
+      write_mission_directory(d.string(), r.run, r.summary, options.no_plots, log, err, (target / r.key).string());
     }
-    const fs::path comparison_path = dir / "comparison.json";
-    write_file_atomically(comparison_path.string(), comparison.dump(2) + '\n');
-    log << "wrote " << comparison_path.string() << '\n';
+    write_file_atomically((staged->path() / "comparison.json").string(), comparison.dump(2) + '\n');
+    staged->commit();
+    log << "wrote " << (target / "comparison.json").string() << '\n';
   }
 
   int code = 0;
