@@ -1,8 +1,12 @@
 #include "trady/guards/docking_guards.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -10,6 +14,51 @@
 #include <utility>
 
 namespace trady {
+
+namespace {
+
+// The memo of memoised(): a few (accessor, t, x) → pose entries per thread, replaced round robin.
+// Accessors are told apart by a process-wide serial number, never by an address that a later
+// accessor could reuse.
+struct PoseMemoEntry {
+  std::uint64_t accessor = 0;  // 0: empty
+  double t = 0.0;
+  std::vector<double> x;
+  RelativePose pose;
+};
+
+struct PoseMemo {
+  std::array<PoseMemoEntry, 4> entries;
+  std::size_t next = 0;
+};
+
+std::atomic<std::uint64_t> next_memo_serial{1};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+RelativePoseAccessor memoised(RelativePoseAccessor accessor) {
+  const std::uint64_t serial = next_memo_serial.fetch_add(1);
+  return [serial, accessor = std::move(accessor)](double t, ConstStateRef x) {
+    thread_local PoseMemo memo;
+    const std::size_t n = static_cast<std::size_t>(x.size());
+    for (const PoseMemoEntry& e : memo.entries) {
+      if (e.accessor == serial && same_bits(e.t, t) && e.x.size() == n &&
+          std::memcmp(e.x.data(), x.data(), n * sizeof(double)) == 0) {
+        return e.pose;
+      }
+    }
+    PoseMemoEntry& e = memo.entries[memo.next];
+    memo.next = (memo.next + 1) % memo.entries.size();
+    e.accessor = 0;  // invalid until complete, in case the accessor throws
+    e.pose = accessor(t, x);
+    e.t = t;
+    e.x.assign(x.data(), x.data() + n);
+    e.accessor = serial;
+    return e.pose;
+  };
+}
 namespace {
 
 constexpr PoseAxis kAxes[] = {PoseAxis::kX, PoseAxis::kY, PoseAxis::kZ, PoseAxis::kYaw};

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "trady/guards/docking_guards.hpp"
@@ -337,6 +338,54 @@ TEST(DockingPredicates, NamesSayWhichFace) {
   EXPECT_EQ(p.conjuncts()[1].name, "#1: -e_y <= 0.02 m");
   const auto exits = exit_predicates(t.docking, pose_from_state, "#2");
   EXPECT_EQ(exits.back().describe(), "not #2: -e_yaw >= 0.01 rad");
+}
+
+TEST(MemoisedPose, ComputesOncePerTimeAndStateAndKeepsAccessorsApart) {
+  int calls_a = 0, calls_b = 0;
+  auto pose_of = [](double t, ConstStateRef x) {
+    RelativePose p;
+    p.position_m = Eigen::Vector3d(x[0] + t, x[1], 0.0);
+    return p;
+  };
+  const RelativePoseAccessor a = memoised([&](double t, ConstStateRef x) {
+    ++calls_a;
+    return pose_of(t, x);
+  });
+  const RelativePoseAccessor b = memoised([&](double t, ConstStateRef x) {
+    ++calls_b;
+    RelativePose p = pose_of(t, x);
+    p.position_m.z() = 1.0;  // a different function of the same (t, x)
+    return p;
+  });
+  Eigen::VectorXd x(2);
+  x << 0.5, -0.25;
+  // the same (t, x) again: one call, the same pose
+  EXPECT_EQ(a(1.0, x).position_m, Eigen::Vector3d(1.5, -0.25, 0.0));
+  EXPECT_EQ(a(1.0, x).position_m, Eigen::Vector3d(1.5, -0.25, 0.0));
+  EXPECT_EQ(calls_a, 1);
+  // another accessor at the same (t, x) computes its own
+  EXPECT_EQ(b(1.0, x).position_m.z(), 1.0);
+  EXPECT_EQ(calls_b, 1);
+  // a change of one ulp in x or t is a new evaluation
+  x[1] = std::nextafter(x[1], 0.0);
+  EXPECT_EQ(a(1.0, x).position_m.y(), x[1]);
+  EXPECT_EQ(a(std::nextafter(1.0, 2.0), x).position_m.y(), x[1]);
+  EXPECT_EQ(calls_a, 3);
+  // -0.0 and 0.0 differ in bits: no hit across them, so a non-bitwise-pure accessor stays exact
+  x[1] = 0.0;
+  (void)a(0.0, x);
+  x[1] = -0.0;
+  (void)a(0.0, x);
+  EXPECT_EQ(calls_a, 5);
+  // an accessor that throws leaves no entry behind
+  bool fail = true;
+  const RelativePoseAccessor flaky = memoised([&](double t, ConstStateRef y) {
+    if (fail) throw std::runtime_error("no pose");
+    return pose_of(t, y);
+  });
+  EXPECT_THROW((void)flaky(0.0, x), std::runtime_error);
+  fail = false;
+  EXPECT_EQ(flaky(0.0, x).position_m.x(), x[0]);
 }
 
 }  // namespace

@@ -775,10 +775,10 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   };
 
   // Guards on the FSM's view of the relative pose (equation:hash_1, equation:hash_2).
-  RelativePoseAccessor measured = [shared](double, ConstStateRef x) {
+  RelativePoseAccessor measured = memoised([shared](double, ConstStateRef x) {
     const UnitFrames f = measured_frames(shared->config, shared->models, false, x);
     return relative_pose(f.female, f.male);
-  };
+  });
   const Predicate alignment = inside_predicate(c.tolerances.alignment, measured, "#1");
   const Predicate docking = inside_predicate(c.tolerances.docking, measured, "#2");
   const std::vector<Predicate> not_alignment = exit_predicates(c.tolerances.alignment, measured, "¬#1");
@@ -972,15 +972,15 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // A snag: the probe reaches the drogue's mouth outside the capture radius (true geometry, sensed
   // by the drogue's rim contact), the failure the paper stopped by hand.
   {
-    ScalarFunction reach = [shared](double, ConstStateRef x) {
+    const RelativePoseAccessor truth = memoised([shared](double, ConstStateRef x) {
       const UnitFrames f = true_frames(shared->models, false, x);
-      const RelativePose p = relative_pose(f.female, f.male);
-      return shared->mechanism.docked_distance_m + shared->mechanism.drogue_depth_m - p.position_m.x();
+      return relative_pose(f.female, f.male);
+    });
+    ScalarFunction reach = [shared, truth](double t, ConstStateRef x) {
+      return shared->mechanism.docked_distance_m + shared->mechanism.drogue_depth_m - truth(t, x).position_m.x();
     };
-    ScalarFunction off_axis = [shared](double, ConstStateRef x) {
-      const UnitFrames f = true_frames(shared->models, false, x);
-      const RelativePose p = relative_pose(f.female, f.male);
-      return p.position_m.tail<2>().norm() - shared->mechanism.capture_radius_m;
+    ScalarFunction off_axis = [shared, truth](double t, ConstStateRef x) {
+      return truth(t, x).position_m.tail<2>().norm() - shared->mechanism.capture_radius_m;
     };
     for (const char* from : {loc::kApproach, loc::kDocking}) {
       Predicate snag;

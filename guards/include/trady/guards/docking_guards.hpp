@@ -34,6 +34,12 @@ namespace trady {
 /// Extracts the relative pose from whatever state layout an automaton uses. Must be pure.
 using RelativePoseAccessor = std::function<RelativePose(double t, ConstStateRef x)>;
 
+/// `accessor`, remembering its last few results per thread: every conjunct of a pose box reads the
+/// same pose, and the solver evaluates all of a location's guards at one (t, x), so without this
+/// the pose is computed once per conjunct. A hit needs bit-equal t and x; the accessor must be
+/// pure (as required above). Each call of memoised() makes an accessor with its own entries.
+[[nodiscard]] RelativePoseAccessor memoised(RelativePoseAccessor accessor);
+
 /// One coordinate of a relative pose.
 enum class PoseAxis { kX, kY, kZ, kYaw };
 
