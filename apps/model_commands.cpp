@@ -9,6 +9,7 @@
 #include "interrupts.hpp"
 #include "model_files.hpp"
 #include "run_warnings.hpp"
+#include "simulate_command.hpp"
 #include "text_table.hpp"
 #include "trady/automata/atomic_file.hpp"
 #include "trady/automata/simulator.hpp"
@@ -24,7 +25,6 @@ namespace trady::cli {
 namespace {
 
 constexpr int kExitSpecFailed = 1;
-constexpr int kExitInterrupted = 5;  // as `trady deploy` stopped by a signal
 
 // The specs of --spec and --spec-file, each checked against the model's default automaton; an
 // error names where the spec came from.

@@ -285,7 +285,7 @@ int run_simulate_command(const SimulateCommandOptions& options, std::ostream& ou
   if (run.result.status == RunStatus::kInterrupted) {
     err << "trady: interrupted: " << run.result.message << "; the report"
         << (staged ? " and the outputs (status interrupted)" : "") << " hold the run up to then\n";
-    return kExitStopped;
+    return kExitInterrupted;
   }
   const int code = mission_exit_code(summary);
   if (code != 0) err << "trady: mission " << describe_outcome(summary) << '\n';

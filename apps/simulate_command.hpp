@@ -22,6 +22,8 @@ namespace trady::cli {
 /// Exit codes of the mission commands (besides 0 for a completed mission and 2 for user errors).
 inline constexpr int kExitAbort = 3;       ///< the mission ended in Abort: a deliberate, safe end
 inline constexpr int kExitIncomplete = 4;  ///< neither complete nor aborted, or the simulator failed
+/// Stopped by SIGINT or SIGTERM; what finished is reported and written (as `deploy`'s kExitStopped).
+inline constexpr int kExitInterrupted = 5;
 
 /// Command-line changes to a scenario, applied after loading it.
 struct ScenarioOverrides {

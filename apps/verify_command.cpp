@@ -20,6 +20,7 @@
 
 #include "campaign_mpi.hpp"
 #include "campaign_plots.hpp"
+#include "interrupts.hpp"
 #include "mission_outputs.hpp"
 #include "simulate_command.hpp"
 #include "text_table.hpp"
@@ -326,9 +327,18 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
     if (!merged) return 0;  // not rank 0: rank 0 reports
     result = std::move(*merged);
   } else {
+    const InterruptRequests interrupts;  // Ctrl-C: no new run starts; the finished ones are reported
+    campaign.stop_requested = [] { return InterruptRequests::requested(); };
     result = run_campaign(base, campaign);
   }
   printer.reset();  // ends an open terminal line
+  int code = 0;
+  if (result.interrupted) {
+    err << "trady: interrupted: " << result.records.size() << " of " << result.runs
+        << " runs finished; the report and runs.csv cover those\n";
+    if (result.records.empty()) return kExitInterrupted;  // nothing to report; --out is left as it was
+    code = kExitInterrupted;
+  }
   const CampaignReport report = make_report(result, options.theta);
   print_report(out, report, options.scenario_path);
 
@@ -359,7 +369,7 @@ int run_campaign_mode(const VerifyCommandOptions& options, std::ostream& out, st
     }
     if (staged) staged->commit();
   }
-  return 0;
+  return code;
 }
 
 }  // namespace

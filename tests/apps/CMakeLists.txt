@@ -327,6 +327,10 @@ add_test(NAME cli_verify_model_interrupt_reports_finished_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_interrupt.sh $<TARGET_FILE:trady>
                  ${CMAKE_CURRENT_BINARY_DIR}/verify_interrupt)
 set_tests_properties(cli_verify_model_interrupt_reports_finished_runs PROPERTIES LABELS "cli" TIMEOUT 60)
+add_test(NAME cli_verify_mission_interrupt_reports_finished_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verify_mission_interrupt.sh $<TARGET_FILE:trady>
+                 ${CMAKE_CURRENT_BINARY_DIR}/verify_mission_interrupt)
+set_tests_properties(cli_verify_mission_interrupt_reports_finished_runs PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME cli_simulate_replaces_out_as_a_whole
          COMMAND ${CMAKE_COMMAND} -DTRADY=$<TARGET_FILE:trady> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/replace_out
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_replaces_out.cmake)

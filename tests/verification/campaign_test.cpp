@@ -397,6 +397,25 @@ TEST(Campaign, ReportsProgressOncePerRun) {
   for (const RunRecord& rec : r.records) EXPECT_EQ(rec.failure_cause(), "incomplete: separated");
 }
 
+TEST(Campaign, AStopRequestEndsItWithTheFinishedRunsInIndexOrder) {
+  MissionConfig base = MissionConfig::paper_default();
+  base.end_time_s = 2.0;
+  CampaignOptions o = options_with(1, 10);
+  int asked = 0;
+  o.stop_requested = [&] { return ++asked > 3; };  // one thread: runs 0, 1 and 2 start
+  const CampaignResult r = run_campaign(base, o);
+  EXPECT_TRUE(r.interrupted);
+  ASSERT_EQ(r.records.size(), 3u);
+  for (long i = 0; i < 3; ++i) EXPECT_EQ(r.records[static_cast<std::size_t>(i)].index, i);
+  EXPECT_EQ(make_report(r).runs, 3);
+  // and without a request nothing is cut
+  o.stop_requested = [] { return false; };
+  o.runs = 2;
+  const CampaignResult whole = run_campaign(base, o);
+  EXPECT_FALSE(whole.interrupted);
+  EXPECT_EQ(whole.records.size(), 2u);
+}
+
 TEST(Campaign, RejectsBadOptionsWithAMessage) {
   const MissionConfig base = MissionConfig::paper_default();
   auto message_of = [&](const CampaignOptions& o) -> std::string {

@@ -212,9 +212,11 @@ CampaignResult run_campaign_shard(const MissionConfig& base, const CampaignOptio
   result.ranges = options.ranges;
   result.output_period_s = options.output_period_s;
   result.records.resize(static_cast<std::size_t>(count));
+  std::vector<char> finished(static_cast<std::size_t>(count), 0);
 
   std::atomic<long> next{0};
   std::atomic<bool> stop{false};
+  std::atomic<bool> interrupted{false};
   std::mutex lock;  // guards `done`, `failure` and the progress callback
   long done = 0;
   WorkerFailure failure;
@@ -222,6 +224,11 @@ CampaignResult run_campaign_shard(const MissionConfig& base, const CampaignOptio
   auto worker = [&]() {
     for (;;) {
       if (stop.load()) return;
+      if (options.stop_requested && options.stop_requested()) {
+        interrupted.store(true);
+        stop.store(true);
+        return;
+      }
       const long k = next.fetch_add(1);
       if (k >= count) return;
       const long index = first + k;
@@ -237,6 +244,7 @@ CampaignResult run_campaign_shard(const MissionConfig& base, const CampaignOptio
           record = record_of(index, config, drawn, run);
         }
         result.records[static_cast<std::size_t>(k)] = std::move(record);
+        finished[static_cast<std::size_t>(k)] = 1;
         const std::lock_guard<std::mutex> guard(lock);
         ++done;
         if (options.progress) options.progress(done, count);
@@ -264,6 +272,14 @@ CampaignResult run_campaign_shard(const MissionConfig& base, const CampaignOptio
                                 std::to_string(failure.seed) + ") failed: " + failure.message;
     if (failure.invalid_argument) throw std::invalid_argument(message);
     throw std::runtime_error(message);
+  }
+  if (interrupted.load()) {
+    result.interrupted = true;
+    std::vector<RunRecord> kept;
+    for (std::size_t k = 0; k < finished.size(); ++k) {
+      if (finished[k]) kept.push_back(std::move(result.records[k]));
+    }
+    result.records = std::move(kept);
   }
   return result;
 }

@@ -78,6 +78,9 @@ struct CampaignOptions {
   /// worker threads but never concurrently (under a lock), `done` increasing by one per call.
   /// Should return quickly.
   std::function<void(long done, long total)> progress;
+  /// Asked before each run starts (from the worker threads); once it returns true no new run
+  /// starts, the runs in progress finish, and the result holds the finished runs (interrupted).
+  std::function<bool()> stop_requested;
 };
 
 /// One run of a campaign.
@@ -117,8 +120,10 @@ struct CampaignResult {
   int jobs = 1;    ///< threads used (summed over merged shards)
   CampaignRanges ranges;
   double output_period_s = 0.05;
+  /// In index order; after an interrupt only the finished runs (so the indices can have gaps).
   std::vector<RunRecord> records;
   double wall_time_s = 0.0;  ///< elapsed time of the campaign (max over merged shards) [s]
+  bool interrupted = false;  ///< stop_requested() ended the campaign before every run started
 
   /// records.size() / wall_time_s (0 when no time was measured).
   [[nodiscard]] double runs_per_second() const;
