@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -21,6 +22,9 @@ void require_rigid(const Eigen::Isometry3d& pose, const char* what) {
                                 "translation); build it from an Eigen::AngleAxisd or a unit quaternion");
   }
 }
+
+/// How far from 1 a direction's computed norm may be for the direction to count as unit (4 ulp).
+constexpr double kUnitNormTolerance = 4.0 * std::numeric_limits<double>::epsilon();
 
 bool nearly_equal(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
@@ -73,7 +77,12 @@ RotorConfiguration::RotorConfiguration(std::vector<Rotor> rotors, double counter
       throw std::invalid_argument("RotorConfiguration: " + rotor_label(i) + " has spin " + std::to_string(rotor.spin) +
                                   "; use +1 (spinning along +u_i) or -1");
     }
-    rotor.direction /= norm;
+    // Normalised only when it is not unit already: dividing by a norm that rounds to 1 ± 1 ulp
+    // changes the last bit of about a third of all unit vectors, so normalising is not idempotent,
+    // and a direction read back from a written scenario (scenarios/) or copied into a new
+    // configuration would not come back bit for bit. 4 ulp covers the rounding of a normalised
+    // vector's norm (≤ 1.5 ulp) and of sin/cos in rotor_direction().
+    if (std::abs(norm - 1.0) > kUnitNormTolerance) rotor.direction /= norm;
     const auto column = static_cast<Eigen::Index>(i);
     const Eigen::Vector3d moment = rotor.position_m.cross(rotor.direction);
     allocation_without_counter_torque_.col(column) << rotor.direction, moment;

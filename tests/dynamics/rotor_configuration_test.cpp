@@ -4,7 +4,9 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
 
 #include "test_support.hpp"
 #include "trady/dynamics/rotor_configuration.hpp"
@@ -75,6 +77,37 @@ RC_GTEST_PROP(RotorConfiguration, TransformedWrenchIsTheRigidTransformOfTheWrenc
   RC_ASSERT((after.force_n - rotated_force).norm() < 1e-12);
   RC_ASSERT((after.torque_nm - (pose.linear() * before.torque_nm + pose.translation().cross(rotated_force))).norm() <
             1e-12);
+}
+
+RC_GTEST_PROP(RotorConfiguration, RebuildingFromItsRotorsKeepsTheDirectionsBitForBit, ()) {
+  // GIVEN rotors with arbitrary non-zero directions (not unit)
+  const int n = *rc::gen::inRange(1, 9);
+  std::vector<Rotor> rotors(static_cast<std::size_t>(n));
+  for (Rotor& r : rotors) {
+    r.position_m = testing::vector_in_box(0.3);
+    r.direction = in_range(0.1, 10.0) * rotor_direction(in_range(0.0, std::numbers::pi), in_range(-3.14159, 3.14159));
+    r.spin = *rc::gen::element(-1, 1);
+  }
+  // WHEN they are normalised by one configuration and copied into another (as a scenario's written
+  // directions are read back, or λ_max is replaced)
+  const RotorConfiguration first(rotors, -0.011, 7.0);
+  const RotorConfiguration second(first.rotors(), -0.011, 8.0);
+  for (int i = 0; i < n; ++i) {
+    // THEN the first normalised them, and the second kept them bit for bit (normalising again would
+    // change the last bit of about a third of them)
+    RC_ASSERT(std::abs(first.rotor(i).direction.norm() - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon());
+    RC_ASSERT(second.rotor(i).direction == first.rotor(i).direction);
+    RC_ASSERT(second.allocation().col(i) == first.allocation().col(i));
+  }
+}
+
+TEST(RotorConfiguration, UnitDirectionsAreKeptAsGiven) {
+  // A direction unit within rounding is used as given; one that is not is normalised.
+  const Eigen::Vector3d u = rotor_direction(0.45, 0.73);
+  const RotorConfiguration c({{{0.1, 0.0, 0.0}, u, 1}, {{-0.1, 0.0, 0.0}, Eigen::Vector3d(0.0, 0.0, 2.0), -1}}, -0.011,
+                             7.0);
+  EXPECT_TRUE(c.rotor(0).direction == u);
+  EXPECT_TRUE(c.rotor(1).direction == Eigen::Vector3d::UnitZ());
 }
 
 TEST(RotorConfiguration, TradyUnitMatchesThePublishedAnglesAndLimits) {

@@ -70,7 +70,9 @@ inline constexpr double kTradyCounterTorqueCoefficient_m = -0.011;  ///< σ [m]
 /// [0, λ_max] [N]. Immutable once built; Q is computed once in the constructor.
 class RotorConfiguration {
  public:
-  /// @param rotors at least one rotor; directions are normalised here, spins must be ±1.
+  /// @param rotors at least one rotor; directions are normalised here (a direction whose norm is 1
+  ///        within 4 ulp is kept bit for bit, so that rebuilding a configuration from another's
+  ///        rotors gives the same directions), spins must be ±1.
   /// @param counter_torque_coefficient_m σ [m] (any sign; TRADY: −0.011).
   /// @param max_thrust_n λ_max > 0 [N].
   /// @throws std::invalid_argument for no rotors, a zero or non-finite direction or position,
