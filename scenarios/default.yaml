@@ -14,13 +14,17 @@ solver: {method: erk_dormand_prince, relative_tolerance: 1.0e-6, absolute_tolera
 units:
   female:
     # The controllers' model (table:op_param): 1.1 kg with the mechanism, CoG at the rotor square's centre.
-    mass_kg: 1.1
+    # The mass is the sum of the parts (trady_unit_body()), which rounds to 1.1 minus one ulp: stated
+    # as such, so that this file and MissionConfig::paper_default() are the same scenario to the bit.
+    mass_kg: 1.0999999999999999
     inertia_kgm2: [[0.004809333333333333, 0, 0], [0, 0.01049024761904762, 0], [0, 0, 0.014879580952380954]]
     center_of_mass_m: [0, 0, 0]
     rotors:                    # table:op_result; numbering and spins: docs/modeling.md
       positions_m: [[0.12, 0.12, 0], [-0.12, 0.12, 0], [-0.12, -0.12, 0], [0.12, -0.12, 0]]
       alpha_rad: [0.45, 0.52, 0.52, 0.45]   # polar angle from +z
       beta_rad: [0.73, -2.1, 2.1, -0.73]    # azimuth about +z from +x
+      # Or, instead of alpha_rad and beta_rad, directions: [[x, y, z], ...], the unit thrust vectors
+      # (a run's scenario.yaml gives these, exact to the bit; a vector not of unit length is normalised).
       spins: [-1, 1, -1, 1]
       counter_torque_m: -0.011              # σ (table:op_param)
     # The plant's deviation from the model (sec. System Switching): 3 % heavy, inertia 5 % high.
@@ -31,7 +35,7 @@ units:
     start_position_m: [0, 0, 1]
     start_yaw_rad: 0
   male:
-    mass_kg: 1.1
+    mass_kg: 1.0999999999999999
     inertia_kgm2: [[0.004809333333333333, 0, 0], [0, 0.01049024761904762, 0], [0, 0, 0.014879580952380954]]
     center_of_mass_m: [0, 0, 0]
     rotors:

@@ -2,12 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/scenarios/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -119,18 +119,17 @@ void Parser::unit(const Entry& entry, UnitConfig& unit, double max_thrust_n) {
 }
 
 void Parser::rotors(const Entry& entry, RotorConfiguration& rotors, double max_thrust_n) {
-  const Entries m = map(entry, {"positions_m", "alpha_rad", "beta_rad", "spins", "counter_torque_m"});
+  const Entries m = map(entry, {"positions_m", "alpha_rad", "beta_rad", "directions", "spins", "counter_torque_m"});
   if (m.empty()) return;
-  // Start from the base's rotors; the keys given replace their lists.
+  // Start from the base's rotors; the keys given replace their lists. The base's directions are kept
+  // bit for bit unless alpha_rad, beta_rad or directions is given (a direction passed through its
+  // angles and back can differ in its last bit).
   std::vector<Eigen::Vector3d> positions;
-  std::vector<double> alpha;
-  std::vector<double> beta;
+  std::vector<Eigen::Vector3d> directions;
   std::vector<int> spins;
   for (const Rotor& rotor : rotors.rotors()) {
-    const Eigen::Vector2d angles = rotor_angles(rotor.direction);
     positions.push_back(rotor.position_m);
-    alpha.push_back(angles[0]);
-    beta.push_back(angles[1]);
+    directions.push_back(rotor.direction);
     spins.push_back(rotor.spin);
   }
   double sigma = rotors.counter_torque_coefficient_m();
@@ -142,20 +141,43 @@ void Parser::rotors(const Entry& entry, RotorConfiguration& rotors, double max_t
     for (const Entry& item : items) positions.push_back(vector<3>(item));
     n = positions.size();
   }
-  const auto per_rotor = [&](std::string_view key, auto& values, auto read_one) {
+  const auto per_rotor = [&](std::string_view key, auto& values, const std::string& items, auto read_one) {
     if (const Entry* e = find(m, key)) {
-      const std::vector<Entry> items = list(*e, n, "numbers (one per rotor of positions_m)");
+      const std::vector<Entry> list_items = list(*e, n, items + " (one per rotor of positions_m)");
       values.clear();
-      for (const Entry& item : items) values.push_back(read_one(item));
+      for (const Entry& item : list_items) values.push_back(read_one(item));
     } else if (values.size() != n) {
       fail(entry, "positions_m lists " + std::to_string(n) + " rotors but " + std::string(key) + " keeps the " +
                       std::to_string(values.size()) + " of the base configuration; give " + std::string(key) +
                       " for every rotor");
     }
   };
-  per_rotor("alpha_rad", alpha, [&](const Entry& item) { return number(item); });
-  per_rotor("beta_rad", beta, [&](const Entry& item) { return number(item); });
-  per_rotor("spins", spins, [&](const Entry& item) {
+  const auto read_number = [&](const Entry& item) { return number(item); };
+  const Entry* given_directions = find(m, "directions");
+  const bool angles_given = find(m, "alpha_rad") != nullptr || find(m, "beta_rad") != nullptr;
+  if (given_directions != nullptr && angles_given) {
+    fail(*given_directions,
+         "give the thrust directions either as directions or as alpha_rad and beta_rad, not both; remove one");
+  }
+  if (given_directions != nullptr) {
+    // Unit vectors as written by to_yaml() come back bit for bit (RotorConfiguration keeps a
+    // direction that is unit within 4 ulp); any other non-zero vector is normalised.
+    per_rotor("directions", directions, "directions [x, y, z]", [&](const Entry& item) { return vector<3>(item); });
+  } else if (angles_given || directions.size() != n) {
+    // An angle list that is not given is the base's, from its directions.
+    std::vector<double> alpha;
+    std::vector<double> beta;
+    for (const Eigen::Vector3d& u : directions) {
+      const Eigen::Vector2d angles = rotor_angles(u);
+      alpha.push_back(angles[0]);
+      beta.push_back(angles[1]);
+    }
+    per_rotor("alpha_rad", alpha, "numbers", read_number);
+    per_rotor("beta_rad", beta, "numbers", read_number);
+    directions.clear();
+    for (std::size_t i = 0; i < n; ++i) directions.push_back(rotor_direction(alpha[i], beta[i]));
+  }
+  per_rotor("spins", spins, "numbers", [&](const Entry& item) {
     int spin = 0;
     if (!item.value.IsScalar() || !YAML::convert<int>::decode(item.value, spin) || (spin != 1 && spin != -1)) {
       fail(item, "expected 1 or -1 (the sense of rotation about the thrust direction), got " + describe(item.value));
@@ -163,12 +185,12 @@ void Parser::rotors(const Entry& entry, RotorConfiguration& rotors, double max_t
     return spin;
   });
   read(m, "counter_torque_m", sigma);
-  std::vector<Eigen::Vector2d> angles;
-  for (std::size_t i = 0; i < n; ++i) angles.emplace_back(alpha[i], beta[i]);
+  std::vector<Rotor> built(n);
+  for (std::size_t i = 0; i < n; ++i) built[i] = Rotor{positions[i], directions[i], spins[i]};
   // An invalid motors.max_thrust_n is reported by validate(); keep the base's λ_max here meanwhile.
   const double lambda_max = std::isfinite(max_thrust_n) && max_thrust_n > 0.0 ? max_thrust_n : rotors.max_thrust_n();
   try {
-    rotors = RotorConfiguration::from_angles(positions, angles, spins, sigma, lambda_max);
+    rotors = RotorConfiguration(std::move(built), sigma, lambda_max);
   } catch (const std::invalid_argument& e) {
     fail(entry, e.what());
   }
@@ -505,12 +527,12 @@ MissionConfig Parser::parse(std::string_view yaml_text, const MissionConfig& bas
 
 // ---- writing ----
 
+/// format_number() (the shortest text that reads back as the same double), with YAML's spellings of
+/// NaN and the infinities.
 std::string yaml_number(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest exact form
-  return {buffer, result.ptr};
+  return format_number(v);
 }
 
 std::string yaml_list(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -584,6 +606,7 @@ void write_unit(YamlWriter& w, std::string_view key, const UnitConfig& u) {
   w.open("rotors");
   const RotorConfiguration& r = u.model.rotors;
   std::string positions = "[";
+  std::string directions = "[";
   Eigen::VectorXd alpha(r.size());
   Eigen::VectorXd beta(r.size());
   std::string spins = "[";
@@ -592,11 +615,15 @@ void write_unit(YamlWriter& w, std::string_view key, const UnitConfig& u) {
     alpha[i] = angles[0];
     beta[i] = angles[1];
     positions += (i > 0 ? ", " : "") + yaml_list(r.rotor(i).position_m);
+    directions += (i > 0 ? ", " : "") + yaml_list(r.rotor(i).direction);
     spins += (i > 0 ? ", " : "") + std::to_string(r.rotor(i).spin);
   }
   w.value("positions_m", positions + "]");
-  w.value("alpha_rad", yaml_list(alpha));
-  w.value("beta_rad", yaml_list(beta));
+  // The directions themselves, not their angles: sin and cos of acos and atan2 of a unit vector give
+  // it back only to within an ulp or two, and the file must replay the run bit for bit. The angles
+  // are there for the reader.
+  w.comment("alpha_rad: " + yaml_list(alpha) + ", beta_rad: " + yaml_list(beta));
+  w.value("directions", directions + "]");
   w.value("spins", spins + "]");
   w.value("counter_torque_m", r.counter_torque_coefficient_m());
   w.close();

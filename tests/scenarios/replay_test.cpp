@@ -59,11 +59,10 @@ std::string run_difference(const SimulationResult& a, const SimulationResult& b)
     }
     if (!same_bits(x.guard_robustness, y.guard_robustness)) return at + ": guard robustness differs";
     if (x.actions != y.actions) return at + ": actions differ";
-    for (const std::string& d :
-         {vector_difference(at + " pre_state", x.pre_state, y.pre_state),
-          vector_difference(at + " post_state", x.post_state, y.post_state),
-          vector_difference(at + " pre_discrete", x.pre_discrete, y.pre_discrete),
-          vector_difference(at + " post_discrete", x.post_discrete, y.post_discrete)}) {
+    for (const std::string& d : {vector_difference(at + " pre_state", x.pre_state, y.pre_state),
+                                 vector_difference(at + " post_state", x.post_state, y.post_state),
+                                 vector_difference(at + " pre_discrete", x.pre_discrete, y.pre_discrete),
+                                 vector_difference(at + " post_discrete", x.post_discrete, y.post_discrete)}) {
       if (!d.empty()) return d;
     }
   }

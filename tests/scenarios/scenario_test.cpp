@@ -4,16 +4,21 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "trady/automata/text_format.hpp"
 #include "trady/scenarios/scenario.hpp"
 
 namespace trady {
@@ -23,16 +28,12 @@ const std::filesystem::path kScenarioDir = TRADY_SCENARIO_DIR;
 
 // ---- field-by-field comparison ----
 
-/// Collects the fields in which two configurations differ. Numbers are equal when a == b (so equal
-/// infinities match) or |a − b| ≤ tolerance · max(|a|, |b|).
+/// Collects the fields in which two configurations differ. Numbers are equal when their bits are
+/// (so 0 and −0 differ, and equal infinities match).
 class Comparison {
  public:
-  explicit Comparison(double relative_tolerance, double direction_tolerance = 1e-15)
-      : tolerance_(relative_tolerance), direction_tolerance_(direction_tolerance) {}
-
   void number(const std::string& name, double a, double b) {
-    if (a == b || (std::isnan(a) && std::isnan(b))) return;
-    if (std::abs(a - b) <= tolerance_ * std::max(std::abs(a), std::abs(b))) return;
+    if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) return;
     std::ostringstream s;
     s.precision(17);
     s << name << ": " << a << " vs " << b;
@@ -90,10 +91,7 @@ class Comparison {
     for (int i = 0; i < std::min(ra.size(), rb.size()); ++i) {
       const std::string r = name + ".rotors[" + std::to_string(i) + "]";
       vector(r + ".position_m", ra.rotor(i).position_m, rb.rotor(i).position_m);
-      // Directions pass through their spherical angles in a round trip: equal within rounding.
-      if ((ra.rotor(i).direction - rb.rotor(i).direction).norm() > direction_tolerance_) {
-        differences_.push_back(r + ".direction differs");
-      }
+      vector(r + ".direction", ra.rotor(i).direction, rb.rotor(i).direction);
       whole(r + ".spin", ra.rotor(i).spin, rb.rotor(i).spin);
     }
     number(name + ".rotors.counter_torque_m", ra.counter_torque_coefficient_m(), rb.counter_torque_coefficient_m());
@@ -245,14 +243,12 @@ class Comparison {
   [[nodiscard]] bool same() const { return differences_.empty(); }
 
  private:
-  double tolerance_;
-  double direction_tolerance_;
   std::vector<std::string> differences_;
 };
 
-/// Empty when a and b agree field by field (numbers within `relative_tolerance`), else the differences.
-std::string differences(const MissionConfig& a, const MissionConfig& b, double relative_tolerance = 0.0) {
-  Comparison c(relative_tolerance);
+/// Empty when a and b agree field by field, every number bit for bit; else the differences.
+std::string differences(const MissionConfig& a, const MissionConfig& b) {
+  Comparison c;
   c.config(a, b);
   return c.report();
 }
@@ -395,11 +391,13 @@ MissionConfig everything_changed() {
 TEST(DefaultScenario, PaperDefaultIsValid) { EXPECT_NO_THROW(MissionConfig::paper_default().validate()); }
 
 TEST(DefaultScenario, EmbeddedTextEqualsPaperDefaultFieldByField) {
-  // GIVEN the embedded text WHEN parsed THEN it is paper_default(): the unit mass in default.yaml is
-  // 1.1 kg while the model sums its parts to 1.0999999999999999, hence the 1e-15 relative tolerance.
+  // GIVEN the embedded text WHEN parsed THEN it is paper_default() bit for bit (the unit mass in
+  // default.yaml is the sum of the parts, 1.0999999999999999, not 1.1), so `trady simulate` and a
+  // mission built in C++ from paper_default() are the same scenario.
   EXPECT_NE(default_scenario_text().find("name: default"), std::string_view::npos);
   const MissionConfig parsed = default_scenario();
-  EXPECT_EQ(differences(parsed, MissionConfig::paper_default(), 1e-15), "");
+  EXPECT_EQ(differences(parsed, MissionConfig::paper_default()), "");
+  EXPECT_EQ(to_yaml(parsed), to_yaml(MissionConfig::paper_default()));
   EXPECT_NO_THROW(parsed.validate());
 }
 
@@ -414,7 +412,7 @@ TEST(DefaultScenario, StatesEveryKey) {
   // default.yaml lists every key: parsed over a base that differs in every key, it still gives
   // paper_default().
   const MissionConfig parsed = parse_scenario(default_scenario_text(), "<default>", everything_changed());
-  EXPECT_EQ(differences(parsed, MissionConfig::paper_default(), 1e-15), "");
+  EXPECT_EQ(differences(parsed, MissionConfig::paper_default()), "");
 }
 
 // ---- round trip ----
@@ -470,9 +468,140 @@ RC_GTEST_PROP(RoundTrip, RandomValidConfigsComeBack, ()) {
     c.disturbances.impulses.push_back(
         {*in(0, 60), *in(0.01, 1), *rc::gen::arbitrary<bool>(), Eigen::Vector3d(*in(-5, 5), *in(-5, 5), *in(-5, 5))});
   }
+  // Rotor directions from random angles, and (rebuilt from random non-unit vectors) as C++ may give them.
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector2d> angles;
+  std::vector<Rotor> rotors;
+  for (const Rotor& r : c.male.model.rotors.rotors()) {
+    positions.push_back(r.position_m + Eigen::Vector3d(*in(-0.01, 0.01), *in(-0.01, 0.01), *in(-0.01, 0.01)));
+    angles.emplace_back(*in(0.0, 0.8), *in(-3.14, 3.14));
+    rotors.push_back({r.position_m, Eigen::Vector3d(*in(-0.5, 0.5), *in(-0.5, 0.5), *in(0.5, 3.0)), r.spin});
+  }
+  c.male.model.rotors = RotorConfiguration::from_angles(positions, angles, {1, -1, 1, -1}, *in(-0.02, 0.02), 7.0);
+  c.female.model.rotors = RotorConfiguration(rotors, c.female.model.rotors.counter_torque_coefficient_m(), 7.0);
+  c.male.model.body.mass_kg = *in(0.5, 2.0);
   const std::string yaml = to_yaml(c);
   const MissionConfig back = parse_scenario(yaml, "<to_yaml>");
   RC_ASSERT(differences(back, c).empty());
+  RC_ASSERT(to_yaml(back) == yaml);
+}
+
+// ---- every shipped scenario reads back bit for bit ----
+
+/// scenarios/*.yaml by file name, and the embedded default.
+std::vector<std::pair<std::string, MissionConfig>> shipped_scenarios() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<std::pair<std::string, MissionConfig>> scenarios = {{"<default>", default_scenario()}};
+  for (const auto& f : files) scenarios.emplace_back(f.filename().string(), load_scenario(f));
+  return scenarios;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
+}
+
+TEST(ShippedScenarios, WrittenScenarioReadsBackBitForBit) {
+  const auto scenarios = shipped_scenarios();
+  ASSERT_GE(scenarios.size(), 5u);  // the default, default.yaml, forced_retry, forced_snag, no_transition
+  for (const auto& [name, c] : scenarios) {
+    SCOPED_TRACE(name);
+    // GIVEN the scenario as `trady simulate --out DIR` writes it to DIR/scenario.yaml
+    const std::string text = to_yaml(c);
+    // WHEN that file is read back (as `trady simulate DIR/scenario.yaml` reads it)
+    const MissionConfig back = parse_scenario(text, "scenario.yaml");
+    // THEN every field is the same double, and it writes the same text again
+    EXPECT_EQ(differences(back, c), "");
+    EXPECT_EQ(to_yaml(back), text);
+    for (const auto& [a, b] : {std::pair{&c.female, &back.female}, std::pair{&c.male, &back.male}}) {
+      ASSERT_EQ(a->model.rotors.size(), b->model.rotors.size());
+      for (int i = 0; i < a->model.rotors.size(); ++i) {
+        EXPECT_TRUE(same_bits(a->model.rotors.rotor(i).direction, b->model.rotors.rotor(i).direction)) << "rotor " << i;
+        EXPECT_TRUE(same_bits(a->model.rotors.rotor(i).position_m, b->model.rotors.rotor(i).position_m));
+      }
+      EXPECT_TRUE(same_bits(a->model.body.mass_kg, b->model.body.mass_kg));
+      EXPECT_EQ(std::memcmp(a->model.body.inertia_kgm2.data(), b->model.body.inertia_kgm2.data(), 9 * sizeof(double)),
+                0);
+      EXPECT_TRUE(same_bits(a->position_bias_m, b->position_bias_m));
+      EXPECT_TRUE(same_bits(a->start_position_m, b->start_position_m));
+      EXPECT_TRUE(same_bits(a->start_yaw_rad, b->start_yaw_rad));
+    }
+    EXPECT_TRUE(same_bits(c.tolerances.alignment.target_position_m, back.tolerances.alignment.target_position_m));
+    EXPECT_TRUE(same_bits(c.tolerances.docking.target_position_m, back.tolerances.docking.target_position_m));
+    EXPECT_TRUE(same_bits(c.controllers.unit.max_target_tilt_rad, back.controllers.unit.max_target_tilt_rad));
+    EXPECT_TRUE(same_bits(c.safety.max_tilt_rad, back.safety.max_tilt_rad));
+  }
+}
+
+TEST(ShippedScenarios, PartialFilesDifferFromTheDefaultOnlyInTheirKeys) {
+  // The partial files say "everything else: default.yaml"; they are read over paper_default(),
+  // which is default.yaml to the bit, so a key a file leaves out has the value default.yaml states.
+  const MissionConfig from_file = load_scenario(kScenarioDir / "default.yaml");
+  EXPECT_EQ(differences(from_file, MissionConfig::paper_default()), "");
+  EXPECT_EQ(differences(parse_scenario("name: default", "name_only.yaml", from_file),
+                        parse_scenario("name: default", "name_only.yaml")),
+            "");
+}
+
+// ---- rotor directions ----
+
+TEST(ScenarioRotors, KeysWithoutAnglesKeepTheBaseDirectionsBitForBit) {
+  // GIVEN a base whose directions do not survive a pass through their spherical angles
+  const MissionConfig base = everything_changed();
+  bool angles_change_a_direction = false;
+  for (const Rotor& r : base.male.model.rotors.rotors()) {
+    const Eigen::Vector2d a = rotor_angles(r.direction);
+    angles_change_a_direction = angles_change_a_direction || rotor_direction(a[0], a[1]) != r.direction;
+  }
+  ASSERT_TRUE(angles_change_a_direction);
+  // WHEN a scenario changes other rotor keys or λ_max
+  for (const std::string text : {
+           "units: {male: {rotors: {spins: [-1, 1, -1, 1]}}}",
+           "units: {male: {rotors: {counter_torque_m: -0.01}}}",
+           "units: {male: {rotors: {positions_m: [[0.13, 0.12, 0], [-0.12, 0.12, 0], [-0.12, -0.12, 0], "
+           "[0.12, -0.12, 0]]}}}",
+           "motors: {max_thrust_n: 9}",
+       }) {
+    SCOPED_TRACE(text);
+    const MissionConfig c = parse_scenario(text, "rotors.yaml", base);
+    // THEN the directions are the base's, bit for bit
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_TRUE(same_bits(c.male.model.rotors.rotor(i).direction, base.male.model.rotors.rotor(i).direction));
+      EXPECT_TRUE(same_bits(c.female.model.rotors.rotor(i).direction, base.female.model.rotors.rotor(i).direction));
+    }
+  }
+}
+
+TEST(ScenarioRotors, DirectionsAreReadAsWrittenOrNormalised) {
+  const RotorConfiguration unit = RotorConfiguration::trady_unit();
+  std::string directions = "[";
+  for (int i = 0; i < 4; ++i) {
+    // Rotor 3 twice as long: normalised on reading.
+    const Eigen::Vector3d u = (i == 2 ? 2.0 : 1.0) * unit.rotor(i).direction;
+    directions += std::string(i > 0 ? ", " : "") + "[" + format_number(u.x()) + ", " + format_number(u.y()) + ", " +
+                  format_number(u.z()) + "]";
+  }
+  const MissionConfig c = parse_scenario("units: {female: {rotors: {directions: " + directions + "]}}}", "d.yaml");
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(same_bits(c.female.model.rotors.rotor(i).direction, unit.rotor(i).direction)) << "rotor " << i;
+  }
+  // Directions and angles together are refused, at the directions key.
+  const ScenarioError both = error_of(
+      "units:\n  female:\n    rotors:\n      alpha_rad: [0.4, 0.5, 0.5, 0.4]\n      directions: " + directions + "]\n");
+  EXPECT_EQ(both.key(), "units.female.rotors.directions");
+  EXPECT_EQ(both.line(), 5);
+  EXPECT_NE(both.problem().find("not both"), std::string::npos) << both.problem();
+  const ScenarioError length = error_of("units: {female: {rotors: {directions: [[0, 0, 1]]}}}");
+  EXPECT_EQ(length.key(), "units.female.rotors.directions");
+  EXPECT_NE(length.problem().find("expected a list of 4 directions"), std::string::npos) << length.problem();
+  const ScenarioError zero =
+      error_of("units: {female: {rotors: {directions: [[0, 0, 1], [0, 0, 0], [0, 0, 1], [0, 0, 1]]}}}");
+  EXPECT_EQ(zero.key(), "units.female.rotors");
+  EXPECT_NE(zero.problem().find("rotor 2"), std::string::npos) << zero.problem();
 }
 
 // ---- errors: where and what ----
@@ -713,7 +842,7 @@ TEST(PartialScenario, ToleranceKeysKeepTheOtherHalfWidths) {
   const MissionConfig c = parse_scenario("tolerances: {standby_distance_m: 0.7, docking: {x_m: 0.004}}", "t.yaml");
   DockingTolerances expected = DockingTolerances::paper(0.7, 0.40);
   expected.docking.half_width_m.x() = 0.004;
-  Comparison compare(0.0);
+  Comparison compare;
   compare.box("alignment", c.tolerances.alignment, expected.alignment);
   compare.box("docking", c.tolerances.docking, expected.docking);
   EXPECT_TRUE(compare.same()) << compare.report();

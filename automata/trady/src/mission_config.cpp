@@ -4,7 +4,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,13 +23,7 @@ namespace {
 // scenario parser can point at the line that set it.
 
 /// The shortest text that reads back as the same double (e.g. "-1", "0.025", "inf").
-std::string number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0.0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return {buffer, result.ptr};
-}
+std::string number(double v) { return format_number(v); }
 
 /// v to 12 significant digits, for suggested values (3 × 0.005 reads "0.015").
 std::string rounded(double v) {
@@ -152,7 +145,7 @@ void check_unit(const std::string& key, const UnitConfig& unit, double max_thrus
   const RotorConfiguration& rotors = unit.model.rotors;
   if (rotors.size() != 4) {
     fail(key + ".rotors", "a unit has exactly 4 rotors, got " + std::to_string(rotors.size()) +
-                              "; give 4 entries in positions_m, alpha_rad, beta_rad and spins");
+                              "; give 4 entries in positions_m, alpha_rad and beta_rad (or directions), and spins");
   }
   finite(key + ".rotors.counter_torque_m", rotors.counter_torque_coefficient_m(), "m");
   if (rotors.max_thrust_n() != max_thrust_n) {

@@ -61,16 +61,17 @@ MissionConfig load_scenario(const std::filesystem::path& file,
 /// The embedded default scenario text (scenarios/default.yaml as it was when the library was built).
 std::string_view default_scenario_text();
 
-/// parse_scenario(default_scenario_text(), "<default>"): equal to MissionConfig::paper_default()
-/// (the unit mass 1.1 kg there is the sum of its parts, which differs from 1.1 by one rounding).
+/// parse_scenario(default_scenario_text(), "<default>"): MissionConfig::paper_default() bit for bit
+/// (default.yaml states the unit mass as the sum of its parts, 1.0999999999999999 kg).
 MissionConfig default_scenario();
 
 /// The configuration as a scenario with every key, in the layout of scenarios/default.yaml, numbers
-/// in their shortest exact form: parse_scenario(to_yaml(c), …) gives c back field by field (rotor
-/// directions within rounding, as they pass through their spherical angles). Fields the scenario
-/// format does not have keep the value of the parser's base: the Riccati options and the attitude
-/// period of the unit gains, the allocation scaling of the assembled gains, the box targets other than
-/// the standby and docked distances, and a bound on #1's x axis.
+/// in their shortest exact form (format_number()) and rotor directions as unit vectors (`directions`,
+/// with their angles in a comment): parse_scenario(to_yaml(c), …) gives c back bit for bit in every
+/// field the format has, so a run's scenario.yaml replays it exactly. Fields the scenario format does
+/// not have keep the value of the parser's base: the Riccati options and the attitude period of the
+/// unit gains, the allocation scaling of the assembled gains, the box targets other than the standby
+/// and docked distances, and a bound on #1's x axis.
 std::string to_yaml(const MissionConfig& config);
 
 }  // namespace trady
