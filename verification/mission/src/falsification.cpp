@@ -13,7 +13,6 @@
 
 #include "trady/guards/relative_pose.hpp"
 #include "trady/robot/mission_report.hpp"
-#include "trady/scenarios/scenario.hpp"
 
 namespace trady {
 namespace {
@@ -61,25 +60,6 @@ void check(const FalsificationOptions& o) {
   if (o.method == FalsificationMethod::kGlobal && !(o.global_share > 0.0 && o.global_share <= 1.0)) {
     fail("global_share must be in (0, 1], got " + std::to_string(o.global_share));
   }
-}
-
-// `c` as its scenario file reads back. Rotor directions are written as angles, and a direction read
-// back from them can differ from the original in its last bit — which a mission run can amplify into
-// a different outcome. After one or two round trips the text no longer changes, and then neither
-// does the configuration (parsing is deterministic), so a point applied to this configuration
-// replays exactly from the worst case's YAML. Keys the writer leaves out keep `c`'s values.
-MissionConfig as_written_and_read_back(const MissionConfig& c) {
-  MissionConfig current = c;
-  std::string text = to_yaml(current);
-  for (int round = 0; round < 4; ++round) {
-    MissionConfig next = parse_scenario(text, "<falsification base>", current);
-    std::string next_text = to_yaml(next);
-    const bool fixed = next_text == text;
-    current = std::move(next);
-    text = std::move(next_text);
-    if (fixed) break;
-  }
-  return current;
 }
 
 bool docked(const HybridAutomaton& h, LocationId location) {
@@ -229,7 +209,9 @@ MissionConfig apply_falsification_point(const MissionConfig& base, const Falsifi
 FalsificationResult falsify(const MissionConfig& scenario, const FalsificationOptions& options) {
   check(options);
   scenario.validate();
-  const MissionConfig base = as_written_and_read_back(scenario);
+  // The scenario as given: its YAML reads back bit for bit (tests/scenarios), so worst_case.yaml
+  // replays to best_robustness exactly.
+  const MissionConfig& base = scenario;
   FalsificationResult result;
   result.nominal_robustness = specification_robustness(options.spec, run_mission(base), options.altitude_limit_m);
   result.best_robustness = std::numeric_limits<double>::infinity();

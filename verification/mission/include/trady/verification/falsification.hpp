@@ -111,9 +111,9 @@ struct FalsificationResult {
                                                       const FalsificationPoint& point);
 
 /// Minimises the robustness over the space with options.method, `evaluations` mission runs in all.
-/// Every configuration evaluated (and worst_case) starts from `base` as its scenario YAML reads back
-/// (to_yaml, parse_scenario): rotor directions are written as angles and can come back different in
-/// the last bit, which a run can amplify; so worst_case's YAML replays to best_robustness exactly.
+/// Every configuration evaluated (and worst_case) starts from `base`; a configuration's scenario YAML
+/// (to_yaml, parse_scenario) reads back bit for bit, so worst_case's YAML replays to best_robustness
+/// exactly.
 /// @throws std::invalid_argument for an invalid budget, share or space, or a base scenario that does
 ///         not validate.
 [[nodiscard]] FalsificationResult falsify(const MissionConfig& base, const FalsificationOptions& options);
