@@ -442,6 +442,20 @@ TEST(RoundTrip, ImpulsesAndLimitsAreWrittenAsYaml) {
   EXPECT_NE(yaml.find("seed: 18446744073709551615"), std::string::npos);
 }
 
+TEST(RoundTrip, ExtremeNumbersComeBackExactly) {
+  // The reader (yaml-cpp, through a stream) parses every shortest form to_yaml writes, subnormals and
+  // −0 included.
+  MissionConfig c = MissionConfig::paper_default();
+  c.disturbances.gust.mean_n =
+      Eigen::Vector3d(std::numeric_limits<double>::denorm_min(), -0.0, std::numeric_limits<double>::max());
+  c.disturbances.impulses.push_back(
+      {1.0 / 3.0, 0.1 + 0.2, true, Eigen::Vector3d(std::numeric_limits<double>::min(), -1e-300, 2.0 / 3.0)});
+  const std::string yaml = to_yaml(c);
+  const MissionConfig back = parse_scenario(yaml, "<to_yaml>");
+  EXPECT_EQ(differences(back, c), "") << yaml;
+  EXPECT_EQ(to_yaml(back), yaml);
+}
+
 RC_GTEST_PROP(RoundTrip, RandomValidConfigsComeBack, ()) {
   MissionConfig c = MissionConfig::paper_default();
   const auto in = [](double lo, double hi) {
