@@ -1059,7 +1059,7 @@ AutomatonSpec mission_spec(const MissionConfig& config) {
   // Switching: model errors are compensated during take-off): the position integral commands the
   // acceleration for which the unit's z allocation asks for the λ_s multiple that lifts the true
   // weight through the true rotors (λ_s m_true/(m η̄), η̄ the λ_s-weighted efficiency; with the
-  // as-flown allocation that acceleration is g/η larger than g), the attitude integral cancels the torque
+  // as-flown allocation it is about g/η instead of g), the attitude integral cancels the torque
   // those thrusts produce on the true airframe; the rotors start at the first command.
   auto take_off = [&](UnderActuatedController& controller, const UnitConfig& u, const UnderActuatedModel& model,
                       const RotorConfiguration& true_rotors, int offset, int first_rotor) {
