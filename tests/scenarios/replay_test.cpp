@@ -11,27 +11,16 @@
 #include <utility>
 #include <vector>
 
+#include "shipped_scenarios.hpp"
 #include "trady/robot/mission.hpp"
 #include "trady/scenarios/scenario.hpp"
 
 namespace trady {
 namespace {
 
-const std::filesystem::path kScenarioDir = TRADY_SCENARIO_DIR;
-
-/// scenarios/*.yaml by file name, and the embedded default (what `trady simulate` runs without one).
-std::vector<std::pair<std::string, MissionConfig>> shipped_scenarios() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  std::vector<std::pair<std::string, MissionConfig>> scenarios = {{"<default>", default_scenario()}};
-  for (const auto& f : files) scenarios.emplace_back(f.filename().string(), load_scenario(f));
-  return scenarios;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::kScenarioDir;
+using test::same_bits;
+using test::shipped_scenarios;
 
 /// Empty when both vectors hold the same doubles, bit for bit; else the first index that differs.
 std::string vector_difference(const std::string& what, const StateVector& a, const StateVector& b) {

@@ -18,13 +18,16 @@
 #include <utility>
 #include <vector>
 
+#include "shipped_scenarios.hpp"
 #include "trady/automata/text_format.hpp"
 #include "trady/scenarios/scenario.hpp"
 
 namespace trady {
 namespace {
 
-const std::filesystem::path kScenarioDir = TRADY_SCENARIO_DIR;
+using test::kScenarioDir;
+using test::same_bits;
+using test::shipped_scenarios;
 
 // ---- field-by-field comparison ----
 
@@ -502,19 +505,6 @@ RC_GTEST_PROP(RoundTrip, RandomValidConfigsComeBack, ()) {
 
 // ---- every shipped scenario reads back bit for bit ----
 
-/// scenarios/*.yaml by file name, and the embedded default.
-std::vector<std::pair<std::string, MissionConfig>> shipped_scenarios() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  std::vector<std::pair<std::string, MissionConfig>> scenarios = {{"<default>", default_scenario()}};
-  for (const auto& f : files) scenarios.emplace_back(f.filename().string(), load_scenario(f));
-  return scenarios;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
 }
