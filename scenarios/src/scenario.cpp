@@ -47,6 +47,21 @@ class Parser : public YamlReader {
   void read(const Entries& entries, std::string_view key, Eigen::Matrix<double, N, 1>& out) {
     if (const Entry* e = find(entries, key)) out = vector<N>(*e);
   }
+  /// A key naming one of `choices` (by to_string(choice)); `expected` explains them for the error.
+  template <class Choice>
+  void read(const Entries& entries, std::string_view key, Choice& out, std::initializer_list<Choice> choices,
+            const std::string& expected) {
+    const Entry* e = find(entries, key);
+    if (!e) return;
+    const std::string v = text(*e);
+    for (const Choice choice : choices) {
+      if (v == to_string(choice)) {
+        out = choice;
+        return;
+      }
+    }
+    fail(*e, "expected " + expected + ", got '" + v + "'");
+  }
 
   void unit(const Entry& entry, UnitConfig& unit, double max_thrust_n);
   void rotors(const Entry& entry, RotorConfiguration& rotors, double max_thrust_n);
@@ -224,19 +239,8 @@ void Parser::controllers(const Entry& entry, ControllerConfig& c) {
     }
     read(u, "max_target_tilt_rad", c.unit.max_target_tilt_rad);
     read(u, "attitude_integral_limit_rad_s", c.unit.attitude_integral_limit_rad_s);
-    if (const Entry* z = find(u, "z_allocation")) {
-      const std::string v = text(*z);
-      if (v == to_string(UnitZAllocation::kEquation)) {
-        c.unit.z_allocation = UnitZAllocation::kEquation;
-      } else if (v == to_string(UnitZAllocation::kAsFlown)) {
-        c.unit.z_allocation = UnitZAllocation::kAsFlown;
-      } else {
-        fail(*z,
-             "expected equation (λ_z = f_z/(m g) λ_s, equation:lambda_z) or as_flown (Σλ_z = f_z, the rotors' "
-             "tilt ignored), got '" +
-                 v + "'");
-      }
-    }
+    read(u, "z_allocation", c.unit.z_allocation, {UnitZAllocation::kEquation, UnitZAllocation::kAsFlown},
+         "equation (λ_z = f_z/(m g) λ_s, equation:lambda_z) or as_flown (Σλ_z = f_z, the rotors' tilt ignored)");
   }
   if (const Entry* e = find(m, "assembled")) {
     const Entries a = map(*e, {"position", "attitude", "pseudo_inverse_tolerance"});
@@ -253,19 +257,9 @@ void Parser::controllers(const Entry& entry, ControllerConfig& c) {
   }
   if (const Entry* e = find(m, "carry_over")) {
     const Entries k = map(*e, {"rule", "position", "attitude"});
-    if (const Entry* r = find(k, "rule")) {
-      const std::string v = text(*r);
-      if (v == to_string(CarryOverRule::kOurs)) {
-        c.carry_over.rule = CarryOverRule::kOurs;
-      } else if (v == to_string(CarryOverRule::kMakers)) {
-        c.carry_over.rule = CarryOverRule::kMakers;
-      } else {
-        fail(*r,
-             "expected ours (the position integral term as an acceleration, the attitude one if enabled) or "
-             "makers (only the z error integral, times the new z gain), got '" +
-                 v + "'");
-      }
-    }
+    read(k, "rule", c.carry_over.rule, {CarryOverRule::kOurs, CarryOverRule::kMakers},
+         "ours (the position integral term as an acceleration, the attitude one if enabled) or makers (only the "
+         "z error integral, times the new z gain)");
     read(k, "position", c.carry_over.position);
     read(k, "attitude", c.carry_over.attitude);
   }
